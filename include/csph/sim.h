@@ -1,0 +1,134 @@
+/* The simulation object: configuration, particles, TS, halo, work arrays and output.
+   One per run; main.c only creates it, runs it and destroys it. */
+#ifndef CSPH_SIM_H
+#define CSPH_SIM_H
+#include <petscts.h>
+#include <petscsf.h>
+#include <csph/kernel.h>
+#include <csph/riemann.h>
+#include <csph/eos.h>
+#include <csph/scheme.h>
+#include <csph/particles.h>
+#include <csph/neighbours.h>
+#include <csph/boundary.h>
+#include <csph/scene.h>
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Halo: ghost copies of other ranks' (and periodic images of own) particles within reach. */
+typedef struct {
+  PetscSF      sf;     /* roots: owned particles; leaves: halo slots */
+  PetscInt     nleaf;
+  PetscReal   *shift;  /* nleaf x 2 periodic shift added on arrival */
+  MPI_Datatype state_type;
+  /* coarse cells that carry the decomposition */
+  PetscReal    lo[2], size[2];
+  PetscInt     nc[2];
+  PetscInt    *owner;  /* coarse cell -> rank */
+  PetscInt     ncap;
+  PetscReal    reach;  /* coarse cell side lower bound */
+} CsphHalo;
+
+/* Arrays of one RHS evaluation: owned [0, nown), halo [nown, nown + nhalo), mirror ghosts after. */
+typedef struct {
+  PetscInt      nown, nhalo, nmirror, nall, cap;
+  PetscReal    *st;     /* nall x CSPH_NSTATE */
+  PetscReal    *mass, *rho0;
+  PetscInt     *mat, *id;
+  PetscInt     *mirror_src; /* per mirror ghost: source index */
+  PetscInt     *mirror_dim; /* per mirror ghost: reflected dimension */
+  PetscReal    *rho, *e, *P, *c; /* derived for owned + halo */
+  CsphPart     *pu, *ps;    /* unsorted and cell-sorted pair records */
+  CsphAcc      *acc;        /* accumulators in sorted order */
+  PetscInt     *matidx;     /* owned+halo indices grouped by material */
+  PetscInt      matstart[CSPH_MAX_MATERIALS + 1];
+  CsphCellList  cl;
+  PetscReal     hmax;
+} CsphWork;
+
+typedef struct {
+  PetscReal mass, mom[2], energy;
+} CsphTotals;
+
+typedef struct CsphSim {
+  MPI_Comm     comm;
+  PetscMPIInt  rank, size;
+  char         name[PETSC_MAX_PATH_LEN];
+  /* physics */
+  CsphGeometry geom;
+  CsphScheme   scheme;   /* as configured */
+  CsphScheme   pair;     /* used by the pair loop (planar overrides) */
+  CsphRiemann  riemann;
+  CsphKernel   kernel;
+  PetscReal    eta, cfl, t_end, dt_min;
+  PetscReal    axis_zone, axis_blend;
+  CsphScene    scene;
+  CsphDomain   domain;
+  char         reference[PETSC_MAX_PATH_LEN];
+  /* particles and integration */
+  DM           sw;
+  TS           ts;
+  Vec          X;  /* checked-out state field during a step */
+  PetscInt     nglobal;
+  CsphHalo     halo;
+  CsphWork     w;
+  PetscReal    dt_cfl;
+  /* output */
+  char         outdir[PETSC_MAX_PATH_LEN];
+  PetscInt     nsnap, snap;
+  PetscReal    output_dt, progress_dt;
+  FILE        *diag;
+  PetscReal   *snap_times;
+  PetscInt     snap_cap;
+  CsphTotals   tot0, tot_last;
+  PetscLogDouble wall;
+  PetscBool    quiet;
+  PetscLogDouble wall0;
+  PetscInt     steps;
+  /* profiling */
+  PetscLogEvent ev_rhs, ev_halo, ev_derive, ev_neigh, ev_pairs, ev_migrate, ev_output, ev_decomp;
+  PetscLogStage st_setup, st_run, st_output;
+} CsphSim;
+
+PETSC_EXTERN PetscErrorCode CsphSimCreate(MPI_Comm comm, CsphSim **sim);
+PETSC_EXTERN PetscErrorCode CsphSimSetFromOptions(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphSimSetUp(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphSimRun(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphSimDestroy(CsphSim **sim);
+
+/* pieces (used by the driver and by tests) */
+PETSC_EXTERN PetscErrorCode CsphSceneSetFromOptions(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphSceneGenerate(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphDomainSetFromOptions(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphRHS(TS ts, PetscReal t, Vec X, Vec F, void *ctx);
+PETSC_EXTERN PetscErrorCode CsphRHSLocal(CsphSim *sim, const PetscReal *X, PetscReal *F);
+PETSC_EXTERN PetscErrorCode CsphDerive(CsphSim *sim, PetscInt n);
+PETSC_EXTERN PetscErrorCode CsphAddMirrors(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphPairLoop(CsphSim *sim);
+PETSC_EXTERN void           CsphSources(const CsphSim *sim, PetscReal *F);
+PETSC_EXTERN PetscErrorCode CsphComputeDt(CsphSim *sim, const PetscReal *X, PetscReal *dt);
+PETSC_EXTERN PetscErrorCode CsphTotalsCompute(CsphSim *sim, const PetscReal *X, CsphTotals *t);
+PETSC_EXTERN PetscErrorCode CsphDecompose(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphHaloBuild(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphHaloState(CsphSim *sim, const PetscReal *X);
+PETSC_EXTERN PetscErrorCode CsphHaloConstants(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphHaloDestroy(CsphHalo *h);
+PETSC_EXTERN PetscErrorCode CsphWorkReserve(CsphWork *w, PetscInt n);
+PETSC_EXTERN PetscErrorCode CsphWorkDestroy(CsphWork *w);
+PETSC_EXTERN PetscErrorCode CsphOutputPrepare(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphOutputSnapshot(CsphSim *sim, PetscReal t, PetscInt step);
+PETSC_EXTERN PetscErrorCode CsphOutputDiagnostics(CsphSim *sim, PetscReal t, PetscReal dt, PetscInt step);
+PETSC_EXTERN PetscErrorCode CsphOutputFinish(CsphSim *sim, PetscReal t);
+PETSC_EXTERN PetscErrorCode CsphErrorHandlerPush(void);
+PETSC_EXTERN PetscErrorCode CsphOptionsChoice(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, const char *opt, const char *help, const char *const *names, PetscInt *value, PetscBool *set);
+#define CsphChoice(comm, opt, help, names, value, set) CsphOptionsChoice(PetscOptionsObject, comm, opt, help, names, value, set)
+
+/* One-line user errors: the handler prints "csph: error: <msg>" once and the run exits 2. */
+#define CSPH_ERR_INPUT PETSC_ERR_USER_INPUT
+#define CsphInputError(comm, ...) SETERRQ(comm, CSPH_ERR_INPUT, __VA_ARGS__)
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,157 @@
+/* The right-hand side of the particle ODE system: halo, derived quantities, mirror ghosts,
+   pair loop, per-particle geometric sources (method.md eqs. 12-14). */
+#include <csph/sim.h>
+
+/* Groups owned + halo particles by material, so the EOS runs over arrays per material. */
+static void GroupByMaterial(CsphWork *w, PetscInt n, PetscInt nmat)
+{
+  for (PetscInt m = 0; m <= nmat; m++) w->matstart[m] = 0;
+  for (PetscInt i = 0; i < n; i++) w->matstart[w->mat[i] + 1]++;
+  for (PetscInt m = 0; m < nmat; m++) w->matstart[m + 1] += w->matstart[m];
+  {
+    PetscInt pos[CSPH_MAX_MATERIALS];
+    for (PetscInt m = 0; m < nmat; m++) pos[m] = w->matstart[m];
+    for (PetscInt i = 0; i < n; i++) w->matidx[pos[w->mat[i]]++] = i;
+  }
+}
+
+/* Density, energy, EOS, smoothing length h = eta sqrt(S) (S the cross-section area), volume
+   factor and near-axis weight for the first n particles of the work arrays. */
+PetscErrorCode CsphDerive(CsphSim *sim, PetscInt n)
+{
+  CsphWork       *w    = &sim->w;
+  const PetscBool axi  = sim->geom == CSPH_GEOM_AXISYMMETRIC;
+  const PetscReal g    = axi ? 2.0 * PETSC_PI : 1.0;
+  PetscReal       hmax = 0.0;
+  PetscReal      *rho  = w->rho;
+
+  PetscFunctionBegin;
+  PetscCall(PetscLogEventBegin(sim->ev_derive, 0, 0, 0, 0));
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal *s = &w->st[i * CSPH_NSTATE];
+    rho[i]             = w->rho0[i] * PetscExpReal(-s[CSPH_EPS]);
+    w->e[i]            = s[CSPH_E] - 0.5 * (s[CSPH_UX] * s[CSPH_UX] + s[CSPH_UY] * s[CSPH_UY]);
+  }
+  GroupByMaterial(w, n, sim->scene.nmat);
+  for (PetscInt m = 0; m < sim->scene.nmat; m++) {
+    const CsphMaterial *mat = &sim->scene.mat[m];
+    mat->eos->eval(mat, w->matstart[m + 1] - w->matstart[m], w->matidx + w->matstart[m], rho, w->e, w->P, w->c);
+  }
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal *s = &w->st[i * CSPH_NSTATE];
+    CsphPart        *p = &w->pu[i];
+    const PetscReal  r = axi ? s[CSPH_X] : 1.0;
+    p->x[0]            = s[CSPH_X];
+    p->x[1]            = s[CSPH_Y];
+    p->u[0]            = s[CSPH_UX];
+    p->u[1]            = s[CSPH_UY];
+    p->rho             = rho[i];
+    p->P               = w->P[i];
+    p->Z               = rho[i] * w->c[i];
+    p->V               = w->mass[i] / (g * rho[i]);
+    p->r               = r;
+    p->h               = sim->eta * PetscSqrtReal(p->V / r);
+    p->beta            = axi && sim->scheme.conservative ? CsphAxisWeight(r, p->h, sim->axis_zone, sim->axis_blend) : 0.0;
+    p->src             = i;
+    hmax               = PetscMax(hmax, p->h);
+  }
+  w->hmax = hmax;
+  PetscCall(PetscLogEventEnd(sim->ev_derive, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+/* Per-particle geometric terms; blended with beta near the axis (docs/method-notes.md). */
+void CsphSources(const CsphSim *sim, PetscReal *F)
+{
+  const CsphWork *w = &sim->w;
+  if (sim->geom != CSPH_GEOM_AXISYMMETRIC) return;
+  for (PetscInt i = 0; i < w->nown; i++) {
+    const CsphPart *p  = &w->pu[i];
+    PetscReal      *f  = &F[i * CSPH_NSTATE];
+    const PetscReal ir = 1.0 / p->r, ur = p->u[0];
+    const PetscReal w0 = sim->scheme.conservative ? p->beta : 1.0; /* weight of the f = 1 scheme */
+    f[CSPH_EPS] += ur * ir;
+    f[CSPH_UX] += (1.0 - w0) * p->P / p->rho * ir;
+    f[CSPH_E] -= w0 * p->P * ur / p->rho * ir;
+  }
+}
+
+PetscErrorCode CsphRHSLocal(CsphSim *sim, const PetscReal *X, PetscReal *F)
+{
+  CsphWork *w = &sim->w;
+  PetscInt  n = w->nown;
+
+  PetscFunctionBegin;
+  PetscCall(PetscLogEventBegin(sim->ev_rhs, 0, 0, 0, 0));
+  PetscCall(PetscArraycpy(w->st, X, (size_t)n * CSPH_NSTATE));
+  PetscCall(CsphHaloState(sim, X));
+  PetscCall(CsphDerive(sim, n + w->nhalo));
+  PetscCall(CsphAddMirrors(sim));
+  PetscCall(CsphPairLoop(sim));
+  for (PetscInt k = 0; k < w->nall; k++) {
+    const PetscInt i = w->ps[k].src;
+    if (i >= n) continue;
+    PetscReal *f = &F[i * CSPH_NSTATE];
+    f[CSPH_X]    = w->ps[k].u[0];
+    f[CSPH_Y]    = w->ps[k].u[1];
+    f[CSPH_UX]   = w->acc[k].du[0];
+    f[CSPH_UY]   = w->acc[k].du[1];
+    f[CSPH_EPS]  = w->acc[k].deps;
+    f[CSPH_E]    = w->acc[k].dE;
+  }
+  CsphSources(sim, F);
+  PetscCall(PetscLogEventEnd(sim->ev_rhs, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphRHS(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
+{
+  CsphSim           *sim = (CsphSim *)ctx;
+  const PetscScalar *x;
+  PetscScalar       *f;
+
+  PetscFunctionBegin;
+  (void)ts; (void)t;
+  PetscCall(VecGetArrayRead(X, &x));
+  PetscCall(VecGetArrayWrite(F, &f));
+  PetscCall(CsphRHSLocal(sim, x, f));
+  PetscCall(VecRestoreArrayWrite(F, &f));
+  PetscCall(VecRestoreArrayRead(X, &x));
+  PetscFunctionReturn(0);
+}
+
+/* CFL limit dt = C min_a h_a / (c_a + |U_a|) over owned particles, collective. */
+PetscErrorCode CsphComputeDt(CsphSim *sim, const PetscReal *X, PetscReal *dt)
+{
+  CsphWork *w  = &sim->w;
+  PetscReal lo = PETSC_MAX_REAL;
+
+  PetscFunctionBegin;
+  PetscCall(PetscArraycpy(w->st, X, (size_t)w->nown * CSPH_NSTATE));
+  PetscCall(CsphDerive(sim, w->nown));
+  for (PetscInt i = 0; i < w->nown; i++) {
+    const CsphPart *p = &w->pu[i];
+    PetscReal       s = w->c[i] + PetscSqrtReal(p->u[0] * p->u[0] + p->u[1] * p->u[1]);
+    if (s > 0) lo = PetscMin(lo, p->h / s);
+  }
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &lo, 1, MPIU_REAL, MPIU_MIN, sim->comm));
+  *dt = sim->cfl * lo;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphTotalsCompute(CsphSim *sim, const PetscReal *X, CsphTotals *t)
+{
+  PetscReal s[4] = {0, 0, 0, 0};
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < sim->w.nown; i++) {
+    const PetscReal m = sim->w.mass[i], *x = &X[i * CSPH_NSTATE];
+    s[0] += m;
+    s[1] += m * x[CSPH_UX];
+    s[2] += m * x[CSPH_UY];
+    s[3] += m * x[CSPH_E];
+  }
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, s, 4, MPIU_REAL, MPIU_SUM, sim->comm));
+  t->mass = s[0]; t->mom[0] = s[1]; t->mom[1] = s[2]; t->energy = s[3];
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,119 @@
+/* The simulation object: options, set-up and destruction. The time loop is in integrator/. */
+#include <csph/sim.h>
+#include <string.h>
+
+/* User-input errors (PETSC_ERR_USER_INPUT) print one line "csph: error: ..." and no traceback;
+   everything else goes to PETSc's traceback handler. */
+static PetscErrorCode CsphErrorHandler(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
+{
+  if (n == CSPH_ERR_INPUT) {
+    PetscMPIInt rank = 0;
+    if (p == PETSC_ERROR_INITIAL) {
+      if (comm != MPI_COMM_NULL && comm != PETSC_COMM_SELF) MPI_Comm_rank(comm, &rank);
+      if (rank == 0) fprintf(stderr, "csph: error: %s\n", mess);
+    }
+    return n;
+  }
+  return PetscTraceBackErrorHandler(comm, line, fun, file, n, p, mess, ctx);
+}
+
+PetscErrorCode CsphErrorHandlerPush(void)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscPushErrorHandler(CsphErrorHandler, NULL));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphSimCreate(MPI_Comm comm, CsphSim **sim)
+{
+  CsphSim     *s;
+  PetscClassId cid;
+
+  PetscFunctionBegin;
+  PetscCall(PetscCalloc1(1, &s));
+  s->comm = comm;
+  PetscCallMPI(MPI_Comm_rank(comm, &s->rank));
+  PetscCallMPI(MPI_Comm_size(comm, &s->size));
+  s->halo.state_type = MPI_DATATYPE_NULL;
+  PetscCall(PetscClassIdRegister("csph", &cid));
+  PetscCall(PetscLogEventRegister("csphRHS", cid, &s->ev_rhs));
+  PetscCall(PetscLogEventRegister("csphHalo", cid, &s->ev_halo));
+  PetscCall(PetscLogEventRegister("csphDerive", cid, &s->ev_derive));
+  PetscCall(PetscLogEventRegister("csphNeighbours", cid, &s->ev_neigh));
+  PetscCall(PetscLogEventRegister("csphPairs", cid, &s->ev_pairs));
+  PetscCall(PetscLogEventRegister("csphMigrate", cid, &s->ev_migrate));
+  PetscCall(PetscLogEventRegister("csphDecompose", cid, &s->ev_decomp));
+  PetscCall(PetscLogEventRegister("csphOutput", cid, &s->ev_output));
+  PetscCall(PetscLogStageRegister("csph set-up", &s->st_setup));
+  PetscCall(PetscLogStageRegister("csph time loop", &s->st_run));
+  *sim = s;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
+{
+  PetscInt  geom = CSPH_GEOM_AXISYMMETRIC;
+  char      scheme[64] = "harmonic", riemann[64] = "acoustic", kernel[64] = "cubic";
+  PetscBool set;
+
+  PetscFunctionBegin;
+  PetscOptionsBegin(sim->comm, NULL, "csph: axisymmetric contact SPH", "csph");
+  PetscCall(PetscStrncpy(sim->name, "csph", sizeof(sim->name)));
+  PetscCall(PetscOptionsString("-csph_name", "Case name (names the output)", "", sim->name, sim->name, sizeof(sim->name), NULL));
+  PetscCall(CsphChoice(sim->comm, "-csph_geometry", "Geometry", CsphGeometryNames, &geom, NULL));
+  sim->geom = (CsphGeometry)geom;
+  PetscCall(PetscOptionsString("-csph_scheme", "Contact scheme: harmonic, arithmetic, geometric, parshikov2000", "", scheme, scheme, sizeof(scheme), NULL));
+  PetscCall(CsphSchemeFromName(scheme, &sim->scheme));
+  sim->pair = sim->geom == CSPH_GEOM_PLANAR ? CsphSchemePlanar : sim->scheme;
+  PetscCall(PetscOptionsString("-csph_riemann", "Contact solver: acoustic", "", riemann, riemann, sizeof(riemann), NULL));
+  PetscCall(CsphRiemannFromName(riemann, &sim->riemann));
+  PetscCall(PetscOptionsString("-csph_kernel", "Smoothing kernel: cubic, wendland2", "", kernel, kernel, sizeof(kernel), NULL));
+  PetscCall(CsphKernelFromName(kernel, &sim->kernel));
+  sim->eta = 1.2;
+  PetscCall(PetscOptionsReal("-csph_eta", "Smoothing length factor: h = eta sqrt(S), S the particle cross-section", "", sim->eta, &sim->eta, NULL));
+  if (!(sim->eta > 0.5 && sim->eta < 4)) CsphInputError(sim->comm, "-csph_eta: expected 0.5 < eta < 4, got %g", (double)sim->eta);
+  sim->cfl = 0.3;
+  PetscCall(PetscOptionsReal("-csph_cfl", "CFL number: dt = cfl min h/(c + |U|)", "", sim->cfl, &sim->cfl, NULL));
+  if (!(sim->cfl > 0)) CsphInputError(sim->comm, "-csph_cfl: must be positive, got %g", (double)sim->cfl);
+  sim->t_end = 0.2;
+  PetscCall(PetscOptionsReal("-csph_t_end", "Final time", "", sim->t_end, &sim->t_end, NULL));
+  if (!(sim->t_end > 0)) CsphInputError(sim->comm, "-csph_t_end: must be positive, got %g", (double)sim->t_end);
+  sim->dt_min = 1e-12 * sim->t_end;
+  PetscCall(PetscOptionsReal("-csph_dt_min", "Smallest time step before the run is stopped as failed", "", sim->dt_min, &sim->dt_min, NULL));
+  sim->axis_zone = 3.0;
+  PetscCall(PetscOptionsReal("-csph_axis_zone", "Near-axis zone r < zone h where parshikov2000 is used (units of h)", "", sim->axis_zone, &sim->axis_zone, NULL));
+  if (!(sim->axis_zone >= 2.0)) CsphInputError(sim->comm, "-csph_axis_zone: must be >= 2 (the kernel support, so axis ghosts only meet the parshikov2000 scheme), got %g", (double)sim->axis_zone);
+  sim->axis_blend = 1.0;
+  PetscCall(PetscOptionsReal("-csph_axis_blend", "Width of the blend from parshikov2000 to the conservative scheme (units of h)", "", sim->axis_blend, &sim->axis_blend, NULL));
+  if (!(sim->axis_blend > 0)) CsphInputError(sim->comm, "-csph_axis_blend: must be positive, got %g", (double)sim->axis_blend);
+  sim->reference[0] = 0;
+  PetscCall(PetscOptionsString("-csph_reference", "Exact or reference answer, passed to scripts/csph_error through run.json", "", sim->reference, sim->reference, sizeof(sim->reference), NULL));
+  PetscCall(PetscSNPrintf(sim->outdir, sizeof(sim->outdir), "output/%s", sim->name));
+  PetscCall(PetscOptionsString("-csph_output", "Output folder (default output/<name>)", "", sim->outdir, sim->outdir, sizeof(sim->outdir), &set));
+  sim->nsnap = 10;
+  PetscCall(PetscOptionsInt("-csph_snapshots", "Number of snapshots after t = 0 (evenly spaced)", "", sim->nsnap, &sim->nsnap, NULL));
+  if (sim->nsnap < 1) CsphInputError(sim->comm, "-csph_snapshots: must be >= 1, got %" PetscInt_FMT, sim->nsnap);
+  sim->progress_dt = 5.0;
+  PetscCall(PetscOptionsReal("-csph_progress", "Wall seconds between progress lines (0: none)", "", sim->progress_dt, &sim->progress_dt, NULL));
+  PetscOptionsEnd();
+  PetscCall(CsphDomainSetFromOptions(sim));
+  PetscCall(CsphSceneSetFromOptions(sim));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphSimDestroy(CsphSim **sim)
+{
+  CsphSim *s = *sim;
+
+  PetscFunctionBegin;
+  if (!s) PetscFunctionReturn(0);
+  if (s->diag) fclose(s->diag);
+  PetscCall(TSDestroy(&s->ts));
+  PetscCall(DMDestroy(&s->sw));
+  PetscCall(CsphHaloDestroy(&s->halo));
+  PetscCall(CsphWorkDestroy(&s->w));
+  PetscCall(PetscFree(s->snap_times));
+  PetscCall(PetscFree(s));
+  *sim = NULL;
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,38 @@
+/* csph: axisymmetric contact SPH. Usage: mpirun -n N csph -options_file cases/NAME.opts */
+#include <csph/sim.h>
+
+static const char help[] = "csph: contact SPH for axisymmetric (r-z) and planar flows.\n"
+                           "Usage: mpirun -n N csph -options_file cases/NAME.opts [-csph_* options] [-ts_* options]\n";
+
+static PetscErrorCode Main(void)
+{
+  CsphSim *sim = NULL;
+
+  PetscFunctionBegin;
+  PetscCall(CsphSimCreate(PETSC_COMM_WORLD, &sim));
+  PetscCall(CsphSimSetFromOptions(sim));
+  PetscCall(CsphSimSetUp(sim));
+  PetscCall(CsphOutputPrepare(sim));
+  PetscCall(PetscPrintf(sim->comm, "csph: case %s, %s, scheme %s, %" PetscInt_FMT " particles on %d ranks, output in %s\n", sim->name, CsphGeometryNames[sim->geom], sim->scheme.name, sim->nglobal, (int)sim->size, sim->outdir));
+  PetscCall(CsphSimRun(sim));
+  PetscCall(PetscPrintf(sim->comm, "csph: done: %" PetscInt_FMT " steps, t = %g, wall %.2f s; ParaView file %s/%s.xmf\n", sim->steps, (double)sim->t_end, sim->wall, sim->outdir, sim->name));
+  PetscCall(CsphSimDestroy(&sim));
+  PetscFunctionReturn(0);
+}
+
+int main(int argc, char **argv)
+{
+  PetscErrorCode ierr;
+
+  ierr = PetscInitialize(&argc, &argv, NULL, help);
+  if (ierr) return 1;
+  ierr = CsphErrorHandlerPush();
+  if (!ierr) ierr = Main();
+  if (ierr) {
+    /* user-input errors are collective: finalize cleanly and exit 2; anything else aborts */
+    if (ierr == CSPH_ERR_INPUT) { PetscFinalize(); return 2; }
+    MPI_Abort(MPI_COMM_WORLD, 1);
+    return 1;
+  }
+  return PetscFinalize() ? 1 : 0;
+}

@@ -1,0 +1,57 @@
+#include <csph/neighbours.h>
+
+PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride, PetscReal size)
+{
+  PetscReal lo[2] = {PETSC_MAX_REAL, PETSC_MAX_REAL}, hi[2] = {PETSC_MIN_REAL, PETSC_MIN_REAL};
+  PetscInt  ncell;
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < n; i++) {
+    for (int d = 0; d < 2; d++) {
+      PetscReal v = x[i * stride + d];
+      lo[d]       = PetscMin(lo[d], v);
+      hi[d]       = PetscMax(hi[d], v);
+    }
+  }
+  if (n == 0) { lo[0] = lo[1] = 0; hi[0] = hi[1] = 0; }
+  if (!(size > 0)) size = 1.0;
+  cl->size = size;
+  for (int d = 0; d < 2; d++) {
+    cl->lo[d] = lo[d];
+    cl->nc[d] = (PetscInt)((hi[d] - lo[d]) / size) + 1;
+  }
+  ncell = cl->nc[0] * cl->nc[1];
+  if (ncell + 1 > cl->cap_cells) {
+    PetscCall(PetscFree(cl->start));
+    cl->cap_cells = 2 * (ncell + 1);
+    PetscCall(PetscMalloc1(cl->cap_cells, &cl->start));
+  }
+  if (n > cl->cap_n) {
+    PetscCall(PetscFree2(cl->order, cl->cell));
+    cl->cap_n = 2 * n;
+    PetscCall(PetscMalloc2(cl->cap_n, &cl->order, cl->cap_n, &cl->cell));
+  }
+  /* counting sort by cell: stable, so equal inputs give equal orders */
+  PetscCall(PetscArrayzero(cl->start, ncell + 1));
+  for (PetscInt i = 0; i < n; i++) {
+    PetscInt cx = (PetscInt)((x[i * stride] - cl->lo[0]) / size), cy = (PetscInt)((x[i * stride + 1] - cl->lo[1]) / size);
+    cx          = PetscMin(cx, cl->nc[0] - 1);
+    cy          = PetscMin(cy, cl->nc[1] - 1);
+    cl->cell[i] = cy * cl->nc[0] + cx;
+    cl->start[cl->cell[i] + 1]++;
+  }
+  for (PetscInt c = 0; c < ncell; c++) cl->start[c + 1] += cl->start[c];
+  for (PetscInt i = 0; i < n; i++) cl->order[cl->start[cl->cell[i]]++] = i;
+  for (PetscInt c = ncell; c > 0; c--) cl->start[c] = cl->start[c - 1];
+  cl->start[0] = 0;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphCellListDestroy(CsphCellList *cl)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(cl->start));
+  PetscCall(PetscFree2(cl->order, cl->cell));
+  cl->cap_cells = cl->cap_n = 0;
+  PetscFunctionReturn(0);
+}

@@ -1,0 +1,67 @@
+/* Work arrays of the RHS: owned, halo and mirror-ghost particles side by side. */
+#include <csph/sim.h>
+#include <string.h>
+
+#define GROW(p, nold, nnew) \
+  do { \
+    void *q_; \
+    PetscCall(PetscMalloc(sizeof(*(p)) * (size_t)(nnew), &q_)); \
+    if (nold && (p)) PetscCall(PetscMemcpy(q_, (p), sizeof(*(p)) * (size_t)(nold))); \
+    PetscCall(PetscFree(p)); \
+    (p) = q_; \
+  } while (0)
+
+PetscErrorCode CsphWorkReserve(CsphWork *w, PetscInt n)
+{
+  PetscInt old = w->cap, cap;
+
+  PetscFunctionBegin;
+  if (n <= w->cap) PetscFunctionReturn(0);
+  cap = n + n / 2 + 16;
+  {
+    PetscReal *st;
+    PetscCall(PetscMalloc1((size_t)cap * CSPH_NSTATE, &st));
+    if (old) PetscCall(PetscArraycpy(st, w->st, (size_t)old * CSPH_NSTATE));
+    PetscCall(PetscFree(w->st));
+    w->st = st;
+  }
+  GROW(w->mass, old, cap);
+  GROW(w->rho0, old, cap);
+  GROW(w->mat, old, cap);
+  GROW(w->id, old, cap);
+  GROW(w->mirror_src, old, cap);
+  GROW(w->mirror_dim, old, cap);
+  GROW(w->rho, old, cap);
+  GROW(w->e, old, cap);
+  GROW(w->P, old, cap);
+  GROW(w->c, old, cap);
+  GROW(w->pu, old, cap);
+  GROW(w->ps, old, cap);
+  GROW(w->acc, old, cap);
+  GROW(w->matidx, old, cap);
+  w->cap = cap;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphWorkDestroy(CsphWork *w)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(w->st));
+  PetscCall(PetscFree(w->mass));
+  PetscCall(PetscFree(w->rho0));
+  PetscCall(PetscFree(w->mat));
+  PetscCall(PetscFree(w->id));
+  PetscCall(PetscFree(w->mirror_src));
+  PetscCall(PetscFree(w->mirror_dim));
+  PetscCall(PetscFree(w->rho));
+  PetscCall(PetscFree(w->e));
+  PetscCall(PetscFree(w->P));
+  PetscCall(PetscFree(w->c));
+  PetscCall(PetscFree(w->pu));
+  PetscCall(PetscFree(w->ps));
+  PetscCall(PetscFree(w->acc));
+  PetscCall(PetscFree(w->matidx));
+  PetscCall(CsphCellListDestroy(&w->cl));
+  w->cap = 0;
+  PetscFunctionReturn(0);
+}
