@@ -11,6 +11,10 @@ static PetscErrorCode Main(void)
   PetscFunctionBegin;
   PetscCall(CsphSimCreate(PETSC_COMM_WORLD, &sim));
   PetscCall(CsphSimSetFromOptions(sim));
+  if (sim->help) { /* options listed; nothing to run */
+    PetscCall(CsphSimDestroy(&sim));
+    PetscFunctionReturn(0);
+  }
   PetscCall(CsphSimSetUp(sim));
   PetscCall(CsphOutputPrepare(sim));
   PetscCall(PetscPrintf(sim->comm, "csph: case %s, %s, scheme %s, %" PetscInt_FMT " particles on %d ranks, output in %s\n", sim->name, CsphGeometryNames[sim->geom], sim->scheme.name, sim->nglobal, (int)sim->size, sim->outdir));

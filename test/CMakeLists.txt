@@ -1,1 +1,39 @@
-# tests added below
+find_package(Catch2 2 REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+add_executable(csph_tests test_main.cpp test_kernel.cpp test_riemann.cpp test_scheme.cpp)
+target_link_libraries(csph_tests PRIVATE csph Catch2::Catch2 MPI::MPI_CXX)
+
+set(MPIRUN_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+set(PY /usr/bin/python3)
+set(SRC ${CMAKE_SOURCE_DIR})
+
+# unit and scheme tests, serial and on 2 ranks
+add_test(NAME unit COMMAND csph_tests)
+add_test(NAME unit_mpi2 COMMAND mpiexec -n 2 $<TARGET_FILE:csph_tests> "[uniform],[conservation]")
+add_test(NAME unit_mpi3 COMMAND mpiexec -n 3 $<TARGET_FILE:csph_tests> "[uniform],[conservation]")
+set_tests_properties(unit unit_mpi2 unit_mpi3 PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+
+# cases: run, then check the L1 error against the exact / reference solution
+foreach(case sod_planar sod_cylindrical)
+  add_test(NAME run_${case} COMMAND mpiexec -n 2 $<TARGET_FILE:csph_exe> -options_file ${SRC}/cases/${case}.opts
+           -csph_output ${CMAKE_BINARY_DIR}/test-output/${case} -csph_progress 0)
+  set_tests_properties(run_${case} PROPERTIES ENVIRONMENT "${MPIRUN_ENV}" FIXTURES_SETUP ${case})
+  add_test(NAME error_${case} COMMAND ${PY} ${SRC}/test/check_error.py ${CMAKE_BINARY_DIR}/test-output/${case})
+  set_tests_properties(error_${case} PROPERTIES FIXTURES_REQUIRED ${case})
+endforeach()
+
+# same answers on 1, 2 and 3 ranks (3 oversubscribed on 2 cores)
+foreach(case sod_planar sod_cylindrical)
+  add_test(NAME ranks_${case} COMMAND ${SRC}/test/check_ranks.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/${case}.opts ${CMAKE_BINARY_DIR}/test-output/ranks_${case} 1 2 3)
+  set_tests_properties(ranks_${case} PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+endforeach()
+
+# ParaView opens the output with every field and time
+add_test(NAME paraview_sod_planar COMMAND pvpython ${SRC}/test/pv_check.py ${CMAKE_BINARY_DIR}/test-output/sod_planar/sod_planar.xmf 11)
+set_tests_properties(paraview_sod_planar PROPERTIES FIXTURES_REQUIRED sod_planar)
+
+# bad input: one-line error naming the option, exit 2, nothing overwritten; -help complete
+add_test(NAME bad_input COMMAND ${SRC}/test/check_bad_input.sh $<TARGET_FILE:csph_exe> ${SRC} ${CMAKE_BINARY_DIR}/test-output/bad)
+add_test(NAME help_lists_options COMMAND ${SRC}/test/check_help.sh $<TARGET_FILE:csph_exe> ${SRC})
+set_tests_properties(bad_input help_lists_options PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")

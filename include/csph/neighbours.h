@@ -17,8 +17,11 @@ typedef struct {
   PetscInt  cap_cells, cap_n;
 } CsphCellList;
 
-/* Bins n points (x[i*stride], x[i*stride+1]) into cells of side >= size. */
-PETSC_EXTERN PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride, PetscReal size);
+/* Bins n points (x[i*stride], x[i*stride+1]) into cells of side `size` on a grid anchored at
+   the origin, and orders each cell by key (when given). With the same keys on every rank, the
+   pair loop then visits every particle's pairs in the same order on any number of ranks, so
+   results do not depend on the decomposition, not even in round-off. */
+PETSC_EXTERN PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride, PetscReal size, const PetscInt64 *key);
 PETSC_EXTERN PetscErrorCode CsphCellListDestroy(CsphCellList *cl);
 
 #ifdef __cplusplus

@@ -36,8 +36,7 @@ typedef struct {
   PetscReal    *st;     /* nall x CSPH_NSTATE */
   PetscReal    *mass, *rho0;
   PetscInt     *mat, *id;
-  PetscInt     *mirror_src; /* per mirror ghost: source index */
-  PetscInt     *mirror_dim; /* per mirror ghost: reflected dimension */
+  PetscInt64   *key;    /* 4 id + ghost kind: orders cells the same way on every rank */
   PetscReal    *rho, *e, *P, *c; /* derived for owned + halo */
   CsphPart     *pu, *ps;    /* unsorted and cell-sorted pair records */
   CsphAcc      *acc;        /* accumulators in sorted order */
@@ -83,7 +82,7 @@ typedef struct CsphSim {
   PetscInt     snap_cap;
   CsphTotals   tot0, tot_last;
   PetscLogDouble wall;
-  PetscBool    quiet;
+  PetscBool    help;
   PetscLogDouble wall0;
   PetscInt     steps;
   /* profiling */
@@ -99,6 +98,7 @@ PETSC_EXTERN PetscErrorCode CsphSimDestroy(CsphSim **sim);
 
 /* pieces (used by the driver and by tests) */
 PETSC_EXTERN PetscErrorCode CsphSceneSetFromOptions(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphTSCreate(CsphSim *sim);
 PETSC_EXTERN PetscErrorCode CsphSceneGenerate(CsphSim *sim);
 PETSC_EXTERN PetscErrorCode CsphDomainSetFromOptions(CsphSim *sim);
 PETSC_EXTERN PetscErrorCode CsphRHS(TS ts, PetscReal t, Vec X, Vec F, void *ctx);
@@ -127,6 +127,11 @@ PETSC_EXTERN PetscErrorCode CsphOptionsChoice(PetscOptionItems *PetscOptionsObje
 /* One-line user errors: the handler prints "csph: error: <msg>" once and the run exits 2. */
 #define CSPH_ERR_INPUT PETSC_ERR_USER_INPUT
 #define CsphInputError(comm, ...) SETERRQ(comm, CSPH_ERR_INPUT, __VA_ARGS__)
+/* Option checks are skipped under -help, so every option is listed even without a case. */
+#define CsphRequire(sim, cond, ...) \
+  do { \
+    if (!(cond) && !(sim)->help) CsphInputError((sim)->comm, __VA_ARGS__); \
+  } while (0)
 
 #ifdef __cplusplus
 }

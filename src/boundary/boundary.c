@@ -15,9 +15,9 @@ PetscErrorCode CsphDomainSetFromOptions(CsphSim *sim)
   PetscOptionsBegin(sim->comm, NULL, "csph domain and boundaries", "csph");
   PetscCall(PetscOptionsRealArray("-csph_domain", "Domain box x0,x1,y0,y1 (r0,r1,z0,z1) for walls and periodic sides", "", box, &nbox, &d->set));
   if (d->set) {
-    if (nbox != 4) CsphInputError(sim->comm, "-csph_domain: expected 4 numbers x0,x1,y0,y1, got %" PetscInt_FMT, nbox);
-    if (!(box[1] > box[0]) || !(box[3] > box[2])) CsphInputError(sim->comm, "-csph_domain: empty box %g,%g,%g,%g", (double)box[0], (double)box[1], (double)box[2], (double)box[3]);
-    if (axi && box[0] != 0.0) CsphInputError(sim->comm, "-csph_domain: in axisymmetric geometry the box starts at the axis r = 0, got r0 = %g", (double)box[0]);
+    CsphRequire(sim, !(nbox != 4), "-csph_domain: expected 4 numbers x0,x1,y0,y1, got %" PetscInt_FMT, nbox);
+    CsphRequire(sim, !(!(box[1] > box[0]) || !(box[3] > box[2])), "-csph_domain: empty box %g,%g,%g,%g", (double)box[0], (double)box[1], (double)box[2], (double)box[3]);
+    CsphRequire(sim, !(axi && box[0] != 0.0), "-csph_domain: in axisymmetric geometry the box starts at the axis r = 0, got r0 = %g", (double)box[0]);
     d->lo[0] = box[0]; d->hi[0] = box[1]; d->lo[1] = box[2]; d->hi[1] = box[3];
   } else {
     d->lo[0] = d->lo[1] = 0.0; d->hi[0] = d->hi[1] = 0.0;
@@ -27,12 +27,12 @@ PetscErrorCode CsphDomainSetFromOptions(CsphSim *sim)
       PetscInt  v   = (axi && k == 0 && s == 0) ? CSPH_BC_AXIS : CSPH_BC_NONE;
       PetscBool set = PETSC_FALSE;
       PetscCall(CsphChoice(sim->comm, side[k][s], "Boundary condition of this side of -csph_domain", CsphBCNames, &v, &set));
-      if (axi && k == 0 && s == 0 && v != CSPH_BC_AXIS) CsphInputError(sim->comm, "%s: the side r = 0 is the axis in axisymmetric geometry, got '%s'", side[k][s], CsphBCNames[v]);
-      if (v == CSPH_BC_AXIS && !(axi && k == 0 && s == 0)) CsphInputError(sim->comm, "%s: 'axis' is only the side r = 0 (-csph_bc_xlo) in axisymmetric geometry", side[k][s]);
-      if (v != CSPH_BC_NONE && v != CSPH_BC_AXIS && !d->set) CsphInputError(sim->comm, "%s: '%s' needs a box: set -csph_domain x0,x1,y0,y1", side[k][s], CsphBCNames[v]);
+      CsphRequire(sim, !(axi && k == 0 && s == 0 && v != CSPH_BC_AXIS), "%s: the side r = 0 is the axis in axisymmetric geometry, got '%s'", side[k][s], CsphBCNames[v]);
+      CsphRequire(sim, !(v == CSPH_BC_AXIS && !(axi && k == 0 && s == 0)), "%s: 'axis' is only the side r = 0 (-csph_bc_xlo) in axisymmetric geometry", side[k][s]);
+      CsphRequire(sim, !(v != CSPH_BC_NONE && v != CSPH_BC_AXIS && !d->set), "%s: '%s' needs a box: set -csph_domain x0,x1,y0,y1", side[k][s], CsphBCNames[v]);
       d->bc[k][s] = (CsphBCType)v;
     }
-    if ((d->bc[k][0] == CSPH_BC_PERIODIC) != (d->bc[k][1] == CSPH_BC_PERIODIC)) CsphInputError(sim->comm, "%s and %s: periodic must be set on both sides", side[k][0], side[k][1]);
+    CsphRequire(sim, !((d->bc[k][0] == CSPH_BC_PERIODIC) != (d->bc[k][1] == CSPH_BC_PERIODIC)), "%s and %s: periodic must be set on both sides", side[k][0], side[k][1]);
   }
   PetscOptionsEnd();
   PetscFunctionReturn(0);
@@ -47,6 +47,7 @@ PetscErrorCode CsphAddMirrors(CsphSim *sim)
   PetscInt        n     = w->nown + w->nhalo;
 
   PetscFunctionBegin;
+  for (PetscInt i = 0; i < n; i++) w->key[i] = 4 * (PetscInt64)w->id[i];
   for (int k = 0; k < 2; k++) {
     for (int s = 0; s < 2; s++) {
       if (!CsphDomainMirror(&sim->domain, k, s)) continue;
@@ -61,8 +62,13 @@ PetscErrorCode CsphAddMirrors(CsphSim *sim)
         g->x[k]          = 2.0 * wpos - g->x[k];
         g->u[k]          = -g->u[k];
         g->src           = m;
-        w->mirror_src[m] = i;
-        w->mirror_dim[m] = k;
+        if (sim->geom == CSPH_GEOM_AXISYMMETRIC && k == 0) {
+          /* a ghost torus keeps the cross-section S of its source at its own radius: V = S r' */
+          const PetscReal rg = PetscAbsReal(g->x[0]);
+          g->V *= rg / g->r;
+          g->r = rg;
+        }
+        w->key[m]        = w->key[i] + k + 1;
         m++;
       }
       n = m;

@@ -86,6 +86,8 @@ PetscErrorCode CsphRHSLocal(CsphSim *sim, const PetscReal *X, PetscReal *F)
   PetscCall(PetscArraycpy(w->st, X, (size_t)n * CSPH_NSTATE));
   PetscCall(CsphHaloState(sim, X));
   PetscCall(CsphDerive(sim, n + w->nhalo));
+  /* the same cell size on every rank (see CsphCellListBuild) */
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &w->hmax, 1, MPIU_REAL, MPIU_MAX, sim->comm));
   PetscCall(CsphAddMirrors(sim));
   PetscCall(CsphPairLoop(sim));
   for (PetscInt k = 0; k < w->nall; k++) {

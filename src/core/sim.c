@@ -35,17 +35,27 @@ PetscErrorCode CsphSimCreate(MPI_Comm comm, CsphSim **sim)
   PetscCallMPI(MPI_Comm_rank(comm, &s->rank));
   PetscCallMPI(MPI_Comm_size(comm, &s->size));
   s->halo.state_type = MPI_DATATYPE_NULL;
-  PetscCall(PetscClassIdRegister("csph", &cid));
-  PetscCall(PetscLogEventRegister("csphRHS", cid, &s->ev_rhs));
-  PetscCall(PetscLogEventRegister("csphHalo", cid, &s->ev_halo));
-  PetscCall(PetscLogEventRegister("csphDerive", cid, &s->ev_derive));
-  PetscCall(PetscLogEventRegister("csphNeighbours", cid, &s->ev_neigh));
-  PetscCall(PetscLogEventRegister("csphPairs", cid, &s->ev_pairs));
-  PetscCall(PetscLogEventRegister("csphMigrate", cid, &s->ev_migrate));
-  PetscCall(PetscLogEventRegister("csphDecompose", cid, &s->ev_decomp));
-  PetscCall(PetscLogEventRegister("csphOutput", cid, &s->ev_output));
-  PetscCall(PetscLogStageRegister("csph set-up", &s->st_setup));
-  PetscCall(PetscLogStageRegister("csph time loop", &s->st_run));
+  /* events and stages are registered once per process, however many simulations it makes */
+  static PetscBool     registered = PETSC_FALSE;
+  static PetscLogEvent ev[8];
+  static PetscLogStage st[2];
+  if (!registered) {
+    PetscCall(PetscClassIdRegister("csph", &cid));
+    PetscCall(PetscLogEventRegister("csphRHS", cid, &ev[0]));
+    PetscCall(PetscLogEventRegister("csphHalo", cid, &ev[1]));
+    PetscCall(PetscLogEventRegister("csphDerive", cid, &ev[2]));
+    PetscCall(PetscLogEventRegister("csphNeighbours", cid, &ev[3]));
+    PetscCall(PetscLogEventRegister("csphPairs", cid, &ev[4]));
+    PetscCall(PetscLogEventRegister("csphMigrate", cid, &ev[5]));
+    PetscCall(PetscLogEventRegister("csphDecompose", cid, &ev[6]));
+    PetscCall(PetscLogEventRegister("csphOutput", cid, &ev[7]));
+    PetscCall(PetscLogStageRegister("csph set-up", &st[0]));
+    PetscCall(PetscLogStageRegister("csph time loop", &st[1]));
+    registered = PETSC_TRUE;
+  }
+  s->ev_rhs = ev[0]; s->ev_halo = ev[1]; s->ev_derive = ev[2]; s->ev_neigh = ev[3];
+  s->ev_pairs = ev[4]; s->ev_migrate = ev[5]; s->ev_decomp = ev[6]; s->ev_output = ev[7];
+  s->st_setup = st[0]; s->st_run = st[1];
   *sim = s;
   PetscFunctionReturn(0);
 }
@@ -57,6 +67,7 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   PetscBool set;
 
   PetscFunctionBegin;
+  PetscCall(PetscOptionsHasHelp(NULL, &sim->help));
   PetscOptionsBegin(sim->comm, NULL, "csph: axisymmetric contact SPH", "csph");
   PetscCall(PetscStrncpy(sim->name, "csph", sizeof(sim->name)));
   PetscCall(PetscOptionsString("-csph_name", "Case name (names the output)", "", sim->name, sim->name, sizeof(sim->name), NULL));
@@ -71,33 +82,34 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   PetscCall(CsphKernelFromName(kernel, &sim->kernel));
   sim->eta = 1.2;
   PetscCall(PetscOptionsReal("-csph_eta", "Smoothing length factor: h = eta sqrt(S), S the particle cross-section", "", sim->eta, &sim->eta, NULL));
-  if (!(sim->eta > 0.5 && sim->eta < 4)) CsphInputError(sim->comm, "-csph_eta: expected 0.5 < eta < 4, got %g", (double)sim->eta);
+  CsphRequire(sim, !(!(sim->eta > 0.5 && sim->eta < 4)), "-csph_eta: expected 0.5 < eta < 4, got %g", (double)sim->eta);
   sim->cfl = 0.3;
   PetscCall(PetscOptionsReal("-csph_cfl", "CFL number: dt = cfl min h/(c + |U|)", "", sim->cfl, &sim->cfl, NULL));
-  if (!(sim->cfl > 0)) CsphInputError(sim->comm, "-csph_cfl: must be positive, got %g", (double)sim->cfl);
+  CsphRequire(sim, !(!(sim->cfl > 0)), "-csph_cfl: must be positive, got %g", (double)sim->cfl);
   sim->t_end = 0.2;
   PetscCall(PetscOptionsReal("-csph_t_end", "Final time", "", sim->t_end, &sim->t_end, NULL));
-  if (!(sim->t_end > 0)) CsphInputError(sim->comm, "-csph_t_end: must be positive, got %g", (double)sim->t_end);
+  CsphRequire(sim, !(!(sim->t_end > 0)), "-csph_t_end: must be positive, got %g", (double)sim->t_end);
   sim->dt_min = 1e-12 * sim->t_end;
   PetscCall(PetscOptionsReal("-csph_dt_min", "Smallest time step before the run is stopped as failed", "", sim->dt_min, &sim->dt_min, NULL));
   sim->axis_zone = 3.0;
   PetscCall(PetscOptionsReal("-csph_axis_zone", "Near-axis zone r < zone h where parshikov2000 is used (units of h)", "", sim->axis_zone, &sim->axis_zone, NULL));
-  if (!(sim->axis_zone >= 2.0)) CsphInputError(sim->comm, "-csph_axis_zone: must be >= 2 (the kernel support, so axis ghosts only meet the parshikov2000 scheme), got %g", (double)sim->axis_zone);
+  CsphRequire(sim, !(!(sim->axis_zone >= 2.0)), "-csph_axis_zone: must be >= 2 (the kernel support, so axis ghosts only meet the parshikov2000 scheme), got %g", (double)sim->axis_zone);
   sim->axis_blend = 1.0;
   PetscCall(PetscOptionsReal("-csph_axis_blend", "Width of the blend from parshikov2000 to the conservative scheme (units of h)", "", sim->axis_blend, &sim->axis_blend, NULL));
-  if (!(sim->axis_blend > 0)) CsphInputError(sim->comm, "-csph_axis_blend: must be positive, got %g", (double)sim->axis_blend);
+  CsphRequire(sim, !(!(sim->axis_blend > 0)), "-csph_axis_blend: must be positive, got %g", (double)sim->axis_blend);
   sim->reference[0] = 0;
   PetscCall(PetscOptionsString("-csph_reference", "Exact or reference answer, passed to scripts/csph_error through run.json", "", sim->reference, sim->reference, sizeof(sim->reference), NULL));
   PetscCall(PetscSNPrintf(sim->outdir, sizeof(sim->outdir), "output/%s", sim->name));
   PetscCall(PetscOptionsString("-csph_output", "Output folder (default output/<name>)", "", sim->outdir, sim->outdir, sizeof(sim->outdir), &set));
   sim->nsnap = 10;
   PetscCall(PetscOptionsInt("-csph_snapshots", "Number of snapshots after t = 0 (evenly spaced)", "", sim->nsnap, &sim->nsnap, NULL));
-  if (sim->nsnap < 1) CsphInputError(sim->comm, "-csph_snapshots: must be >= 1, got %" PetscInt_FMT, sim->nsnap);
+  CsphRequire(sim, !(sim->nsnap < 1), "-csph_snapshots: must be >= 1, got %" PetscInt_FMT, sim->nsnap);
   sim->progress_dt = 5.0;
   PetscCall(PetscOptionsReal("-csph_progress", "Wall seconds between progress lines (0: none)", "", sim->progress_dt, &sim->progress_dt, NULL));
   PetscOptionsEnd();
   PetscCall(CsphDomainSetFromOptions(sim));
   PetscCall(CsphSceneSetFromOptions(sim));
+  PetscCall(CsphTSCreate(sim));
   PetscFunctionReturn(0);
 }
 

@@ -3,18 +3,14 @@
    by TSReset, migration and a new halo (petsc-notes.md). The CFL limit caps every step: it is
    the step of fixed-step methods and the upper step limit of adaptive ones (TSAdaptSetStepLimits). */
 #include <csph/sim.h>
+#include <petscdmshell.h>
 
-PetscErrorCode CsphSimSetUp(CsphSim *sim)
+/* The TS and its options (-ts_*); the state vector comes per step. */
+PetscErrorCode CsphTSCreate(CsphSim *sim)
 {
   TSAdapt adapt;
 
   PetscFunctionBegin;
-  PetscCall(PetscLogStagePush(sim->st_setup));
-  PetscCall(CsphParticlesCreate(sim->comm, &sim->sw));
-  PetscCall(CsphSceneGenerate(sim));
-  PetscCall(CsphDecompose(sim));
-  PetscCall(CsphHaloBuild(sim));
-
   PetscCall(TSCreate(sim->comm, &sim->ts));
   PetscCall(TSSetProblemType(sim->ts, TS_NONLINEAR));
   PetscCall(TSSetRHSFunction(sim->ts, NULL, CsphRHS, sim));
@@ -27,6 +23,17 @@ PetscErrorCode CsphSimSetUp(CsphSim *sim)
   PetscCall(TSSetMaxTime(sim->ts, sim->t_end));
   PetscCall(TSSetExactFinalTime(sim->ts, TS_EXACTFINALTIME_MATCHSTEP));
   PetscCall(TSSetFromOptions(sim->ts));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphSimSetUp(CsphSim *sim)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscLogStagePush(sim->st_setup));
+  PetscCall(CsphParticlesCreate(sim->comm, &sim->sw));
+  PetscCall(CsphSceneGenerate(sim));
+  PetscCall(CsphDecompose(sim));
+  PetscCall(CsphHaloBuild(sim));
   PetscCall(PetscLogStagePop());
   PetscFunctionReturn(0);
 }
@@ -91,6 +98,16 @@ PetscErrorCode CsphSimRun(CsphSim *sim)
     dt = (fixed || dt_next <= 0) ? sim->dt_cfl : PetscMin(dt_next, sim->dt_cfl);
     if (!fixed) PetscCall(TSAdaptSetStepLimits(adapt, sim->dt_min, sim->dt_cfl));
     if (dt < sim->dt_min) SETERRQ(sim->comm, PETSC_ERR_NOT_CONVERGED, "time step %g below -csph_dt_min %g at t = %g, step %" PetscInt_FMT, (double)dt, (double)sim->dt_min, (double)t, step);
+    {
+      /* a fresh DMShell per step: work vectors that TS and TSAdapt take from the DM then have
+         the size of the migrated swarm */
+      DM shell;
+      PetscCall(DMShellCreate(sim->comm, &shell));
+      PetscCall(DMShellSetGlobalVector(shell, sim->X));
+      PetscCall(TSSetDM(sim->ts, shell));
+      PetscCall(DMDestroy(&shell));
+      PetscCall(TSSetRHSFunction(sim->ts, NULL, CsphRHS, sim));
+    }
     PetscCall(TSSetTime(sim->ts, t));
     PetscCall(TSSetTimeStep(sim->ts, dt));
     PetscCall(TSSetMaxTime(sim->ts, PetscMin(t_out, sim->t_end)));
@@ -117,7 +134,7 @@ PetscErrorCode CsphSimRun(CsphSim *sim)
     PetscCall(CsphDecompose(sim));
     PetscCall(CsphHaloBuild(sim));
   }
-  PetscCall(Progress(sim, step, t, 0.0, &last, PETSC_TRUE));
+  if (sim->progress_dt > 0) PetscCall(Progress(sim, step, t, 0.0, &last, PETSC_TRUE));
   PetscCall(CsphOutputFinish(sim, t));
   PetscCall(PetscLogStagePop());
   PetscFunctionReturn(0);

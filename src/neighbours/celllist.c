@@ -1,6 +1,6 @@
 #include <csph/neighbours.h>
 
-PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride, PetscReal size)
+PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride, PetscReal size, const PetscInt64 *key)
 {
   PetscReal lo[2] = {PETSC_MAX_REAL, PETSC_MAX_REAL}, hi[2] = {PETSC_MIN_REAL, PETSC_MIN_REAL};
   PetscInt  ncell;
@@ -17,8 +17,8 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
   if (!(size > 0)) size = 1.0;
   cl->size = size;
   for (int d = 0; d < 2; d++) {
-    cl->lo[d] = lo[d];
-    cl->nc[d] = (PetscInt)((hi[d] - lo[d]) / size) + 1;
+    cl->lo[d] = PetscFloorReal(lo[d] / size) * size; /* anchored: the same cells on every rank */
+    cl->nc[d] = (PetscInt)((hi[d] - cl->lo[d]) / size) + 1;
   }
   ncell = cl->nc[0] * cl->nc[1];
   if (ncell + 1 > cl->cap_cells) {
@@ -44,6 +44,15 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
   for (PetscInt i = 0; i < n; i++) cl->order[cl->start[cl->cell[i]]++] = i;
   for (PetscInt c = ncell; c > 0; c--) cl->start[c] = cl->start[c - 1];
   cl->start[0] = 0;
+  if (key) { /* insertion sort of each (small) cell by key */
+    for (PetscInt c = 0; c < ncell; c++) {
+      for (PetscInt i = cl->start[c] + 1; i < cl->start[c + 1]; i++) {
+        PetscInt v = cl->order[i], j = i - 1;
+        while (j >= cl->start[c] && key[cl->order[j]] > key[v]) { cl->order[j + 1] = cl->order[j]; j--; }
+        cl->order[j + 1] = v;
+      }
+    }
+  }
   PetscFunctionReturn(0);
 }
 

@@ -29,8 +29,7 @@ PetscErrorCode CsphWorkReserve(CsphWork *w, PetscInt n)
   GROW(w->rho0, old, cap);
   GROW(w->mat, old, cap);
   GROW(w->id, old, cap);
-  GROW(w->mirror_src, old, cap);
-  GROW(w->mirror_dim, old, cap);
+  GROW(w->key, old, cap);
   GROW(w->rho, old, cap);
   GROW(w->e, old, cap);
   GROW(w->P, old, cap);
@@ -51,8 +50,7 @@ PetscErrorCode CsphWorkDestroy(CsphWork *w)
   PetscCall(PetscFree(w->rho0));
   PetscCall(PetscFree(w->mat));
   PetscCall(PetscFree(w->id));
-  PetscCall(PetscFree(w->mirror_src));
-  PetscCall(PetscFree(w->mirror_dim));
+  PetscCall(PetscFree(w->key));
   PetscCall(PetscFree(w->rho));
   PetscCall(PetscFree(w->e));
   PetscCall(PetscFree(w->P));

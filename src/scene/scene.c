@@ -63,7 +63,9 @@ static PetscErrorCode MaterialIndex(CsphSim *sim, const char *opt, const char *n
   PetscFunctionBegin;
   for (PetscInt i = 0; i < sim->scene.nmat; i++)
     if (!strcmp(sim->scene.mat[i].name, name)) { *m = i; PetscFunctionReturn(0); }
-  CsphInputError(sim->comm, "%s: unknown material '%s' (declare it in -csph_materials)", opt, name);
+  *m = 0;
+  CsphRequire(sim, PETSC_FALSE, "%s: unknown material '%s' (declare it in -csph_materials)", opt, name);
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode CsphSceneSetFromOptions(CsphSim *sim)
@@ -77,7 +79,11 @@ PetscErrorCode CsphSceneSetFromOptions(CsphSim *sim)
   PetscFunctionBegin;
   PetscOptionsBegin(sim->comm, NULL, "csph scene: materials and bodies", "csph");
   PetscCall(PetscOptionsStringArray("-csph_materials", "Comma-separated material names", "", names, &nm, &set));
-  if (!set || nm == 0) CsphInputError(sim->comm, "-csph_materials: no materials declared (for example -csph_materials air)");
+  CsphRequire(sim, set && nm > 0, "-csph_materials: no materials declared (for example -csph_materials air)");
+  if (!set || nm == 0) { /* -help without a case: list the options of one gas body */
+    PetscCall(PetscStrallocpy("gas", &names[0]));
+    nm = 1;
+  }
   sc->nmat = nm;
   for (PetscInt i = 0; i < nm; i++) {
     PetscCall(CsphMaterialSetFromOptions(PetscOptionsObject, &sc->mat[i], names[i]));
@@ -85,12 +91,13 @@ PetscErrorCode CsphSceneSetFromOptions(CsphSim *sim)
   }
   sc->dx = 0.01;
   PetscCall(PetscOptionsReal("-csph_dx", "Particle spacing (default of every body)", "", sc->dx, &sc->dx, NULL));
-  if (!(sc->dx > 0)) CsphInputError(sim->comm, "-csph_dx: spacing must be positive, got %g", (double)sc->dx);
+  CsphRequire(sim, !(!(sc->dx > 0)), "-csph_dx: spacing must be positive, got %g", (double)sc->dx);
   PetscCall(CsphChoice(sim->comm, "-csph_lattice", "Particle lattice", CsphLatticeNames, &lat, NULL));
   sc->lattice = (CsphLattice)lat;
   sc->nbody   = 0;
   PetscCall(PetscOptionsInt("-csph_nbodies", "Number of bodies -csph_body<k>_*", "", sc->nbody, &sc->nbody, NULL));
-  if (sc->nbody < 1 || sc->nbody > CSPH_MAX_BODIES) CsphInputError(sim->comm, "-csph_nbodies: need 1 to %d bodies, got %" PetscInt_FMT, CSPH_MAX_BODIES, sc->nbody);
+  if (sim->help && sc->nbody < 1) sc->nbody = 1;
+  CsphRequire(sim, !(sc->nbody < 1 || sc->nbody > CSPH_MAX_BODIES), "-csph_nbodies: need 1 to %d bodies, got %" PetscInt_FMT, CSPH_MAX_BODIES, sc->nbody);
   for (PetscInt k = 0; k < sc->nbody; k++) {
     CsphBody *b = &sc->body[k];
     PetscInt  shape = CSPH_SHAPE_RECT, nv;
@@ -104,18 +111,18 @@ PetscErrorCode CsphSceneSetFromOptions(CsphSim *sim)
       nv = 4;
       PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_box", k));
       PetscCall(PetscOptionsRealArray(opt, "Rectangle x0,x1,y0,y1", "", b->box, &nv, &set));
-      if (!set || nv != 4) CsphInputError(sim->comm, "%s: a rectangle needs x0,x1,y0,y1", opt);
-      if (!(b->box[1] > b->box[0]) || !(b->box[3] > b->box[2])) CsphInputError(sim->comm, "%s: empty rectangle %g,%g,%g,%g", opt, (double)b->box[0], (double)b->box[1], (double)b->box[2], (double)b->box[3]);
-      if (sim->geom == CSPH_GEOM_AXISYMMETRIC && b->box[0] < 0) CsphInputError(sim->comm, "%s: r0 = %g < 0 in axisymmetric geometry", opt, (double)b->box[0]);
+      CsphRequire(sim, !(!set || nv != 4), "%s: a rectangle needs x0,x1,y0,y1", opt);
+      CsphRequire(sim, !(!(b->box[1] > b->box[0]) || !(b->box[3] > b->box[2])), "%s: empty rectangle %g,%g,%g,%g", opt, (double)b->box[0], (double)b->box[1], (double)b->box[2], (double)b->box[3]);
+      CsphRequire(sim, !(sim->geom == CSPH_GEOM_AXISYMMETRIC && b->box[0] < 0), "%s: r0 = %g < 0 in axisymmetric geometry", opt, (double)b->box[0]);
     } else {
       nv = 2;
       PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_centre", k));
       PetscCall(PetscOptionsRealArray(opt, "Disk centre x,y", "", b->centre, &nv, &set));
-      if (!set || nv != 2) CsphInputError(sim->comm, "%s: a disk needs its centre x,y", opt);
+      CsphRequire(sim, !(!set || nv != 2), "%s: a disk needs its centre x,y", opt);
       b->radius = 0;
       PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_radius", k));
       PetscCall(PetscOptionsReal(opt, "Disk radius", "", b->radius, &b->radius, NULL));
-      if (!(b->radius > 0)) CsphInputError(sim->comm, "%s: radius must be positive, got %g", opt, (double)b->radius);
+      CsphRequire(sim, !(!(b->radius > 0)), "%s: radius must be positive, got %g", opt, (double)b->radius);
     }
     PetscCall(PetscStrncpy(mname, sc->mat[0].name, sizeof(mname)));
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_material", k));
@@ -124,27 +131,27 @@ PetscErrorCode CsphSceneSetFromOptions(CsphSim *sim)
     b->rho = 0;
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_rho", k));
     PetscCall(PetscOptionsReal(opt, "Density", "", b->rho, &b->rho, NULL));
-    if (!(b->rho > 0)) CsphInputError(sim->comm, "%s: density must be positive, got %g", opt, (double)b->rho);
+    CsphRequire(sim, !(!(b->rho > 0)), "%s: density must be positive, got %g", opt, (double)b->rho);
     b->p = 0; b->e = 0;
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_p", k));
     PetscCall(PetscOptionsReal(opt, "Pressure (or give _e)", "", b->p, &b->p, &b->p_given));
-    if (b->p_given && !(b->p > 0)) CsphInputError(sim->comm, "%s: pressure must be positive, got %g", opt, (double)b->p);
+    CsphRequire(sim, !(b->p_given && !(b->p > 0)), "%s: pressure must be positive, got %g", opt, (double)b->p);
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_e", k));
     PetscCall(PetscOptionsReal(opt, "Specific internal energy (or give _p)", "", b->e, &b->e, &eset));
-    if (eset && b->p_given) CsphInputError(sim->comm, "%s: give either the pressure or the energy of body %" PetscInt_FMT ", not both", opt, k);
-    if (!eset && !b->p_given) CsphInputError(sim->comm, "-csph_body%" PetscInt_FMT "_p: body %" PetscInt_FMT " needs a pressure (or _e)", k, k);
-    if (eset && !(b->e >= 0)) CsphInputError(sim->comm, "%s: energy must be >= 0, got %g", opt, (double)b->e);
+    CsphRequire(sim, !(eset && b->p_given), "%s: give either the pressure or the energy of body %" PetscInt_FMT ", not both", opt, k);
+    CsphRequire(sim, !(!eset && !b->p_given), "-csph_body%" PetscInt_FMT "_p: body %" PetscInt_FMT " needs a pressure (or _e)", k, k);
+    CsphRequire(sim, !(eset && !(b->e >= 0)), "%s: energy must be >= 0, got %g", opt, (double)b->e);
     if (b->p_given) b->e = sc->mat[b->material].eos->energy(&sc->mat[b->material], b->rho, b->p);
     b->vel[0] = b->vel[1] = 0; nv = 2;
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_velocity", k));
     PetscCall(PetscOptionsRealArray(opt, "Velocity ux,uy (Ur,Uz)", "", b->vel, &nv, &set));
-    if (set && nv != 2) CsphInputError(sim->comm, "%s: expected 2 components", opt);
+    CsphRequire(sim, !(set && nv != 2), "%s: expected 2 components", opt);
     b->dx = sc->dx;
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_dx", k));
     PetscCall(PetscOptionsReal(opt, "Particle spacing of this body", "", b->dx, &b->dx, NULL));
-    if (!(b->dx > 0)) CsphInputError(sim->comm, "%s: spacing must be positive, got %g", opt, (double)b->dx);
+    CsphRequire(sim, !(!(b->dx > 0)), "%s: spacing must be positive, got %g", opt, (double)b->dx);
     for (PetscInt j = 0; j < k; j++)
-      if (CsphBodiesOverlap(&sc->body[j], b)) CsphInputError(sim->comm, "-csph_body%" PetscInt_FMT "_*: body %" PetscInt_FMT " overlaps body %" PetscInt_FMT, k, k, j);
+      CsphRequire(sim, !(CsphBodiesOverlap(&sc->body[j], b)), "-csph_body%" PetscInt_FMT "_*: body %" PetscInt_FMT " overlaps body %" PetscInt_FMT, k, k, j);
   }
   PetscOptionsEnd();
   PetscFunctionReturn(0);
@@ -169,7 +176,7 @@ PetscErrorCode CsphSceneGenerate(CsphSim *sim)
     PetscCall(PetscFree(xy));
     ntot += keep;
   }
-  if (ntot == 0) CsphInputError(sim->comm, "-csph_dx: the bodies hold no particles at spacing %g", (double)sc->dx);
+  CsphRequire(sim, !(ntot == 0), "-csph_dx: the bodies hold no particles at spacing %g", (double)sc->dx);
   first = (PetscInt)((ntot * (PetscInt64)sim->rank) / sim->size);
   last  = (PetscInt)((ntot * (PetscInt64)(sim->rank + 1)) / sim->size);
   nloc  = last - first;

@@ -89,7 +89,7 @@ PetscErrorCode CsphPairLoop(CsphSim *sim)
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(sim->ev_neigh, 0, 0, 0, 0));
-  PetscCall(CsphCellListBuild(cl, w->nall, &w->pu[0].x[0], (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal)), sim->kernel.support * w->hmax));
+  PetscCall(CsphCellListBuild(cl, w->nall, &w->pu[0].x[0], (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal)), sim->kernel.support * w->hmax, w->key));
   for (PetscInt k = 0; k < w->nall; k++) w->ps[k] = w->pu[cl->order[k]];
   PetscCall(PetscArrayzero(w->acc, w->nall));
   PetscCall(PetscLogEventEnd(sim->ev_neigh, 0, 0, 0, 0));

@@ -1,0 +1,179 @@
+// Scheme properties: uniform states stay uniform; total momentum and energy are conserved to
+// round-off by the conservative family (method.md eqs. 12-14, conditions 1 and 2).
+#include <catch2/catch.hpp>
+#include "helpers.hpp"
+#include <cmath>
+#include <cstdio>
+
+static double GlobalMax(double v)
+{
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  return v;
+}
+static void GlobalSum(double *v, int n) { MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD); }
+
+// Lattice sum X = sum_b dx^2 d |W'(d/h)| / h^2 cos^2(theta) over a square lattice (the SPH
+// gradient of x at a lattice point, 1 in the continuum). Its defect 1 - X is the hoop
+// imbalance of a uniform state in the conservative schemes: (1 - X) P / (rho r).
+static double LatticeSum(const char *kernel, double eta)
+{
+  CsphKernel k;
+  CsphKernelFromName(kernel, &k);
+  double s = 0;
+  for (int i = -8; i <= 8; i++)
+    for (int j = -8; j <= 8; j++) {
+      double d = std::hypot(i, j);
+      if (d == 0) continue;
+      s += d * (-CsphKerneldW(&k, d / eta, eta)) / eta * (i / d) * (i / d);
+    }
+  return s;
+}
+
+static const char *kGas = " -csph_materials gas -csph_material_gas_gamma 1.4 -csph_progress 0";
+
+TEST_CASE("a uniform state at rest stays at rest in planar geometry with walls and periodic sides", "[uniform]")
+{
+  for (const char *bc : {"wall", "periodic"}) {
+    std::string opts = std::string(kGas) + " -csph_geometry planar -csph_dx 0.01 -csph_domain 0,0.4,0,0.2 -csph_bc_xlo " + bc + " -csph_bc_xhi " + bc +
+                       " -csph_bc_ylo wall -csph_bc_yhi wall -csph_nbodies 1 -csph_body0_box 0,0.4,0,0.2 -csph_body0_rho 1 -csph_body0_p 1";
+    CsphSim *sim = MakeSim(opts);
+    REQUIRE(sim);
+    auto   f   = Rhs(sim);
+    double big = 0;
+    for (PetscInt i = 0; i < sim->w.nown; i++)
+      for (int c = CSPH_UX; c < CSPH_NSTATE; c++) big = std::fmax(big, std::fabs(f[i * CSPH_NSTATE + c]) * sim->w.pu[i].h);
+    // rates scaled by h (P/rho = 1): a symmetric lattice cancels exactly, up to round-off
+    INFO("bc " << bc);
+    CHECK(GlobalMax(big) < 1e-12);
+    CsphSimDestroy(&sim);
+  }
+}
+
+TEST_CASE("a uniform state at rest next to the axis: exact in the axis zone, bounded by the lattice defect elsewhere", "[uniform][axis]")
+{
+  for (const char *scheme : {"harmonic", "arithmetic", "geometric", "parshikov2000"}) {
+    std::string opts = std::string(kGas) + " -csph_geometry axisymmetric -csph_scheme " + scheme +
+                       " -csph_dx 0.01 -csph_domain 0,0.3,0,0.1 -csph_bc_xhi wall -csph_bc_ylo periodic -csph_bc_yhi periodic"
+                       " -csph_nbodies 1 -csph_body0_box 0,0.3,0,0.1 -csph_body0_rho 1 -csph_body0_p 1";
+    CsphSim *sim = MakeSim(opts);
+    REQUIRE(sim);
+    auto         f      = Rhs(sim);
+    const double defect = std::fabs(1.0 - LatticeSum("cubic", sim->eta));
+    double       zero = 0, zone = 0, hoop = 0;
+    for (PetscInt i = 0; i < sim->w.nown; i++) {
+      const CsphPart *p = &sim->w.pu[i];
+      for (int c : {CSPH_UY, CSPH_EPS, CSPH_E}) zero = std::fmax(zero, std::fabs(f[i * CSPH_NSTATE + c]) * p->h);
+      const double ar = std::fabs(f[i * CSPH_NSTATE + CSPH_UX]);
+      if (p->beta == 1.0 || !sim->scheme.conservative) zone = std::fmax(zone, ar * p->h);
+      else hoop = std::fmax(hoop, ar * p->r);
+    }
+    INFO(scheme << ": lattice defect " << defect << ", max |dUr/dt| r rho/P " << GlobalMax(hoop));
+    CHECK(GlobalMax(zero) < 1e-12);
+    // parshikov2000 (and every scheme inside the axis zone) uses the cross-sections S_b as
+    // they stand: a uniform lattice cancels exactly
+    CHECK(GlobalMax(zone) < 1e-12);
+    // conservative schemes: the hoop term P/(rho r) is balanced by the lattice sum X, so the
+    // residual is (1 - X) P/(rho r) (the mean radius factor of each scheme changes it by
+    // O(h/r)); allow 1.5 times the lattice defect
+    CHECK(GlobalMax(hoop) <= 1.5 * defect);
+    CsphSimDestroy(&sim);
+  }
+}
+
+// A blob with random velocities and pressures, away from the axis, free surfaces only.
+static std::string Blob(const char *geom, const char *scheme)
+{
+  return std::string(kGas) + " -csph_geometry " + geom + " -csph_scheme " + scheme +
+         " -csph_dx 0.03 -csph_nbodies 2 -csph_body0_shape disk -csph_body0_centre 1.5,0 -csph_body0_radius 0.3"
+         " -csph_body0_rho 1 -csph_body0_p 1 -csph_body1_box 1.9,2.2,-0.2,0.2 -csph_body1_rho 0.2 -csph_body1_p 0.5 -csph_body1_velocity -0.5,0.2";
+}
+
+static void Perturb(CsphSim *sim)
+{
+  State s = GetState(sim);
+  for (PetscInt i = 0; i < s.n; i++) {
+    PetscReal *x = &s.x[i * CSPH_NSTATE];
+    long       id = sim->w.id[i];
+    x[CSPH_UX] += 0.2 * Hash(id, 0);
+    x[CSPH_UY] += 0.2 * Hash(id, 1);
+    x[CSPH_EPS] = 0.1 * Hash(id, 2);
+    x[CSPH_E] += 0.5 * Hash(id, 3) + 0.5 * (x[CSPH_UX] * x[CSPH_UX] + x[CSPH_UY] * x[CSPH_UY]);
+  }
+  RestoreState(sim, s);
+}
+
+// Relative imbalance of sum_a m_a dQ_a/dt for Q = U^x (planar only), U^y|U^z, E.
+static void Imbalance(CsphSim *sim, double rel[3])
+{
+  auto   f = Rhs(sim);
+  double s[6] = {0, 0, 0, 0, 0, 0};
+  for (PetscInt i = 0; i < sim->w.nown; i++) {
+    const double m = sim->w.mass[i];
+    int          k = 0;
+    for (int c : {CSPH_UX, CSPH_UY, CSPH_E}) {
+      s[k] += m * f[i * CSPH_NSTATE + c];
+      s[3 + k] += std::fabs(m * f[i * CSPH_NSTATE + c]);
+      k++;
+    }
+  }
+  GlobalSum(s, 6);
+  for (int k = 0; k < 3; k++) rel[k] = std::fabs(s[k]) / s[3 + k];
+}
+
+TEST_CASE("conservative schemes conserve total momentum and energy to round-off per RHS", "[conservation]")
+{
+  double rel[3];
+  for (const char *scheme : {"harmonic", "arithmetic", "geometric"}) {
+    CsphSim *sim = MakeSim(Blob("axisymmetric", scheme));
+    REQUIRE(sim);
+    Perturb(sim);
+    Imbalance(sim, rel);
+    INFO(scheme << ": z-momentum " << rel[1] << ", energy " << rel[2]);
+    // round-off of a sum of ~10^4 pair terms of either sign, relative to sum |terms|
+    CHECK(rel[1] < 1e-13);
+    CHECK(rel[2] < 1e-13);
+    CsphSimDestroy(&sim);
+  }
+  CsphSim *sim = MakeSim(Blob("planar", "harmonic"));
+  REQUIRE(sim);
+  Perturb(sim);
+  Imbalance(sim, rel);
+  CHECK(rel[0] < 1e-13);
+  CHECK(rel[1] < 1e-13);
+  CHECK(rel[2] < 1e-13);
+  CsphSimDestroy(&sim);
+}
+
+TEST_CASE("parshikov2000 does not conserve: its imbalance is reported", "[conservation]")
+{
+  double   rel[3];
+  CsphSim *sim = MakeSim(Blob("axisymmetric", "parshikov2000"));
+  REQUIRE(sim);
+  Perturb(sim);
+  Imbalance(sim, rel);
+  PetscPrintf(PETSC_COMM_WORLD, "parshikov2000 relative imbalance per RHS: z-momentum %.3e, energy %.3e\n", rel[1], rel[2]);
+  // its pair factor 2/r_b is not symmetric (condition 1 fails): far above round-off
+  CHECK(rel[1] > 1e-6);
+  CHECK(rel[2] > 1e-6);
+  CsphSimDestroy(&sim);
+}
+
+TEST_CASE("total z-momentum and energy stay conserved over TS steps", "[conservation][ts]")
+{
+  for (const char *ts : {"-ts_type ssp", "-ts_type rk -ts_rk_type 3bs -ts_adapt_type basic"}) {
+    std::string opts = Blob("axisymmetric", "harmonic") + " -csph_t_end 0.05 -csph_snapshots 1 -csph_output test-output/conservation " + ts;
+    CsphSim    *sim  = MakeSim(opts);
+    REQUIRE(sim);
+    Perturb(sim);
+    REQUIRE(CsphOutputPrepare(sim) == 0);
+    REQUIRE(CsphSimRun(sim) == 0);
+    const double ps = std::sqrt(2 * sim->tot0.mass * sim->tot0.energy);
+    INFO(ts << ": " << sim->steps << " steps");
+    CHECK(sim->steps > 5);
+    CHECK(std::fabs(sim->tot_last.mom[1] - sim->tot0.mom[1]) / ps < 1e-13);
+    CHECK(std::fabs(sim->tot_last.energy - sim->tot0.energy) / sim->tot0.energy < 1e-13);
+    // masses are constants: only the summation order (migration) can change the total
+    CHECK(std::fabs(sim->tot_last.mass - sim->tot0.mass) / sim->tot0.mass < 1e-14);
+    CsphSimDestroy(&sim);
+  }
+}
