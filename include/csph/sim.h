@@ -82,6 +82,7 @@ typedef struct CsphSim {
   PetscInt     snap_cap;
   CsphTotals   tot0, tot_last;
   PetscLogDouble wall;
+  double       rss0;  /* resident set size (bytes) when the simulation was created */
   PetscBool    help;
   PetscLogDouble wall0;
   PetscInt     steps;

@@ -1,6 +1,7 @@
 /* The simulation object: options, set-up and destruction. The time loop is in integrator/. */
 #include <csph/sim.h>
 #include <string.h>
+#include <sys/resource.h>
 
 /* User-input errors (PETSC_ERR_USER_INPUT) print one line "csph: error: ..." and no traceback;
    everything else goes to PETSc's traceback handler. */
@@ -35,6 +36,11 @@ PetscErrorCode CsphSimCreate(MPI_Comm comm, CsphSim **sim)
   PetscCallMPI(MPI_Comm_rank(comm, &s->rank));
   PetscCallMPI(MPI_Comm_size(comm, &s->size));
   s->halo.state_type = MPI_DATATYPE_NULL;
+  {
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    s->rss0 = 1024.0 * (double)ru.ru_maxrss;
+  }
   /* events and stages are registered once per process, however many simulations it makes */
   static PetscBool     registered = PETSC_FALSE;
   static PetscLogEvent ev[8];

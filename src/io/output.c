@@ -9,6 +9,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <sys/resource.h>
 
 static PetscErrorCode MkdirP(const char *path, int *err)
 {
@@ -72,30 +73,43 @@ PetscErrorCode CsphOutputPrepare(CsphSim *sim)
   PetscFunctionReturn(0);
 }
 
-/* Writes n rows (ncomp values each, at file rows id[i]) of one dataset, collectively. */
-static PetscErrorCode WriteRows(hid_t file, const char *name, hid_t type, const void *buf, PetscInt n, PetscInt ncomp, const PetscInt *id, PetscInt N)
+/* File dataspace of N rows x ncomp with this rank's rows selected: the sorted ids sid[0..n)
+   as contiguous runs (particles of one rank are mostly runs of consecutive ids, so the
+   selection stays small, unlike a point selection). */
+static hid_t RowSpace(const PetscInt *sid, PetscInt n, PetscInt ncomp, PetscInt N)
 {
-  hsize_t dims[2] = {(hsize_t)N, (hsize_t)ncomp}, *coord, cnt = (hsize_t)(n * ncomp);
-  hid_t   fs, ms, ds, xfer;
+  hsize_t dims[2] = {(hsize_t)N, (hsize_t)ncomp};
+  hid_t   fs      = H5Screate_simple(ncomp > 1 ? 2 : 1, dims, NULL);
+  if (n == 0) { H5Sselect_none(fs); return fs; }
+  for (PetscInt i = 0, first = 1; i < n;) {
+    PetscInt j = i + 1;
+    while (j < n && sid[j] == sid[j - 1] + 1) j++;
+    hsize_t start[2] = {(hsize_t)sid[i], 0}, count[2] = {(hsize_t)(j - i), (hsize_t)ncomp};
+    H5Sselect_hyperslab(fs, first ? H5S_SELECT_SET : H5S_SELECT_OR, start, NULL, count, NULL);
+    first = 0;
+    i     = j;
+  }
+  return fs;
+}
+
+/* One dataset, written collectively from a buffer in sorted-id order. */
+static PetscErrorCode WriteRows(hid_t file, const char *name, hid_t type, hid_t fs, const void *buf, PetscInt n, PetscInt ncomp)
+{
+  hsize_t cnt = (hsize_t)(n * ncomp);
+  hid_t   ms, ds, xfer, sp;
 
   PetscFunctionBegin;
-  fs = H5Screate_simple(ncomp > 1 ? 2 : 1, dims, NULL);
-  ds = H5Dcreate2(file, name, type, fs, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  sp = H5Scopy(fs);
+  H5Sselect_all(sp);
+  ds = H5Dcreate2(file, name, type, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Sclose(sp);
   PetscCheck(ds >= 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "H5Dcreate2 %s failed", name);
-  PetscCall(PetscMalloc1(cnt * (ncomp > 1 ? 2 : 1) + 1, &coord));
-  for (PetscInt i = 0; i < n; i++)
-    for (PetscInt c = 0; c < ncomp; c++) {
-      if (ncomp > 1) { coord[2 * (i * ncomp + c)] = (hsize_t)id[i]; coord[2 * (i * ncomp + c) + 1] = (hsize_t)c; }
-      else coord[i] = (hsize_t)id[i];
-    }
   ms = H5Screate_simple(1, &cnt, NULL);
-  if (n > 0) H5Sselect_elements(fs, H5S_SELECT_SET, cnt, coord);
-  else { H5Sselect_none(fs); H5Sselect_none(ms); }
+  if (n == 0) H5Sselect_none(ms);
   xfer = H5Pcreate(H5P_DATASET_XFER);
   H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
   PetscCheck(H5Dwrite(ds, type, ms, fs, xfer, buf) >= 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "H5Dwrite %s failed", name);
-  H5Pclose(xfer); H5Sclose(ms); H5Sclose(fs); H5Dclose(ds);
-  PetscCall(PetscFree(coord));
+  H5Pclose(xfer); H5Sclose(ms); H5Dclose(ds);
   PetscFunctionReturn(0);
 }
 
@@ -148,8 +162,9 @@ PetscErrorCode CsphOutputSnapshot(CsphSim *sim, PetscReal t, PetscInt step)
   int       *mat, *rank;
   long long *id;
   char       path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 48];
-  hid_t      fapl, file;
+  hid_t      fapl, file, fs1, fs2;
   long long  stp = step;
+  PetscInt  *perm, *sid;
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(sim->ev_output, 0, 0, 0, 0));
@@ -160,12 +175,17 @@ PetscErrorCode CsphOutputSnapshot(CsphSim *sim, PetscReal t, PetscInt step)
   PetscCall(PetscMalloc2(2 * n + 1, &pos, 2 * n + 1, &vel));
   for (int k = 0; k < 5; k++) PetscCall(PetscMalloc1(n + 1, &sc[k]));
   PetscCall(PetscMalloc3(n + 1, &mat, n + 1, &rank, n + 1, &id));
-  for (PetscInt i = 0; i < n; i++) {
+  PetscCall(PetscMalloc2(n + 1, &perm, n + 1, &sid));
+  for (PetscInt i = 0; i < n; i++) perm[i] = i;
+  PetscCall(PetscSortIntWithPermutation(n, w->id, perm));
+  for (PetscInt k = 0; k < n; k++) {
+    const PetscInt  i = perm[k];
     const CsphPart *p = &w->pu[i];
-    pos[2 * i] = p->x[0]; pos[2 * i + 1] = p->x[1];
-    vel[2 * i] = p->u[0]; vel[2 * i + 1] = p->u[1];
-    sc[0][i] = p->rho; sc[1][i] = p->P; sc[2][i] = w->e[i]; sc[3][i] = w->mass[i]; sc[4][i] = p->h;
-    mat[i] = (int)w->mat[i]; rank[i] = sim->rank; id[i] = w->id[i];
+    sid[k]            = w->id[i];
+    pos[2 * k] = p->x[0]; pos[2 * k + 1] = p->x[1];
+    vel[2 * k] = p->u[0]; vel[2 * k + 1] = p->u[1];
+    sc[0][k] = p->rho; sc[1][k] = p->P; sc[2][k] = w->e[i]; sc[3][k] = w->mass[i]; sc[4][k] = p->h;
+    mat[k] = (int)w->mat[i]; rank[k] = sim->rank; id[k] = w->id[i];
   }
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/snap_%04" PetscInt_FMT ".h5", sim->outdir, sim->snap));
   PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
@@ -176,18 +196,22 @@ PetscErrorCode CsphOutputSnapshot(CsphSim *sim, PetscReal t, PetscInt step)
   PetscCheck(file >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s", tmp);
   Attr(file, "time", H5T_NATIVE_DOUBLE, &t);
   Attr(file, "step", H5T_NATIVE_LLONG, &stp);
-  PetscCall(WriteRows(file, "position", H5T_NATIVE_DOUBLE, pos, n, 2, w->id, sim->nglobal));
-  PetscCall(WriteRows(file, "velocity", H5T_NATIVE_DOUBLE, vel, n, 2, w->id, sim->nglobal));
+  fs1 = RowSpace(sid, n, 1, sim->nglobal);
+  fs2 = RowSpace(sid, n, 2, sim->nglobal);
+  PetscCall(WriteRows(file, "position", H5T_NATIVE_DOUBLE, fs2, pos, n, 2));
+  PetscCall(WriteRows(file, "velocity", H5T_NATIVE_DOUBLE, fs2, vel, n, 2));
   {
     static const char *names[] = {"density", "pressure", "internal_energy", "mass", "h"};
-    for (int k = 0; k < 5; k++) PetscCall(WriteRows(file, names[k], H5T_NATIVE_DOUBLE, sc[k], n, 1, w->id, sim->nglobal));
+    for (int k = 0; k < 5; k++) PetscCall(WriteRows(file, names[k], H5T_NATIVE_DOUBLE, fs1, sc[k], n, 1));
   }
-  PetscCall(WriteRows(file, "material", H5T_NATIVE_INT, mat, n, 1, w->id, sim->nglobal));
-  PetscCall(WriteRows(file, "rank", H5T_NATIVE_INT, rank, n, 1, w->id, sim->nglobal));
-  PetscCall(WriteRows(file, "id", H5T_NATIVE_LLONG, id, n, 1, w->id, sim->nglobal));
+  PetscCall(WriteRows(file, "material", H5T_NATIVE_INT, fs1, mat, n, 1));
+  PetscCall(WriteRows(file, "rank", H5T_NATIVE_INT, fs1, rank, n, 1));
+  PetscCall(WriteRows(file, "id", H5T_NATIVE_LLONG, fs1, id, n, 1));
+  H5Sclose(fs1); H5Sclose(fs2);
   H5Fclose(file);
   PetscCallMPI(MPI_Barrier(sim->comm));
   if (sim->rank == 0) PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s", tmp);
+  PetscCall(PetscFree2(perm, sid));
   PetscCall(PetscFree3(mat, rank, id));
   for (int k = 0; k < 5; k++) PetscCall(PetscFree(sc[k]));
   PetscCall(PetscFree2(pos, vel));
@@ -234,8 +258,17 @@ PetscErrorCode CsphOutputFinish(CsphSim *sim, PetscReal t)
   char           path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 48];
 
   PetscFunctionBegin;
+  double         mem[2];
   PetscCall(PetscTime(&now));
   sim->wall = now - sim->wall0;
+  {
+    /* memory per particle: growth of the peak resident set since start-up, summed over ranks */
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    mem[0] = 1024.0 * (double)ru.ru_maxrss - sim->rss0;
+    mem[1] = 1024.0 * (double)ru.ru_maxrss;
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, mem, 2, MPI_DOUBLE, MPI_SUM, sim->comm));
+  }
   if (sim->rank) PetscFunctionReturn(0);
   if (sim->diag) { fclose(sim->diag); sim->diag = NULL; }
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/run.json", sim->outdir));
@@ -245,7 +278,8 @@ PetscErrorCode CsphOutputFinish(CsphSim *sim, PetscReal t)
     const CsphTotals *a = &sim->tot0, *b = &sim->tot_last;
     PetscCheck(f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write %s", tmp);
     fprintf(f, "{\n  \"case\": \"%s\",\n  \"geometry\": \"%s\",\n  \"scheme\": \"%s\",\n  \"kernel\": \"%s\",\n  \"particles\": %d,\n  \"ranks\": %d,\n  \"steps\": %d,\n", sim->name, CsphGeometryNames[sim->geom], sim->scheme.name, sim->kernel.name, (int)sim->nglobal, (int)sim->size, (int)sim->steps);
-    fprintf(f, "  \"t_end\": %.17g,\n  \"wall_seconds\": %.6f,\n  \"snapshots\": %d,\n  \"energy_drift\": %.6e,\n  \"reference\": \"%s\",\n  \"xdmf\": \"%s.xmf\"\n}\n", (double)t, (double)sim->wall, (int)sim->snap, (double)(a->energy != 0 ? (b->energy - a->energy) / PetscAbsReal(a->energy) : 0), sim->reference, sim->name);
+    fprintf(f, "  \"t_end\": %.17g,\n  \"wall_seconds\": %.6f,\n  \"snapshots\": %d,\n  \"energy_drift\": %.6e,\n  \"reference\": \"%s\",\n  \"xdmf\": \"%s.xmf\",\n", (double)t, (double)sim->wall, (int)sim->snap, (double)(a->energy != 0 ? (b->energy - a->energy) / PetscAbsReal(a->energy) : 0), sim->reference, sim->name);
+    fprintf(f, "  \"particle_steps_per_second_per_core\": %.6e,\n  \"peak_rss_bytes\": %.0f,\n  \"bytes_per_particle\": %.1f\n}\n", sim->wall > 0 ? (double)sim->nglobal * sim->steps / (sim->wall * sim->size) : 0.0, mem[1], mem[0] / (double)sim->nglobal);
     fclose(f);
   }
   PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s", tmp);

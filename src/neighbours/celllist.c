@@ -28,7 +28,7 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
   }
   if (n > cl->cap_n) {
     PetscCall(PetscFree2(cl->order, cl->cell));
-    cl->cap_n = 2 * n;
+    cl->cap_n = n + n / 8 + 64;
     PetscCall(PetscMalloc2(cl->cap_n, &cl->order, cl->cap_n, &cl->cell));
   }
   /* counting sort by cell: stable, so equal inputs give equal orders */

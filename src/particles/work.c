@@ -17,7 +17,7 @@ PetscErrorCode CsphWorkReserve(CsphWork *w, PetscInt n)
 
   PetscFunctionBegin;
   if (n <= w->cap) PetscFunctionReturn(0);
-  cap = n + n / 2 + 16;
+  cap = n + n / 8 + 64; /* modest headroom: halo and mirror counts change little between steps */
   {
     PetscReal *st;
     PetscCall(PetscMalloc1((size_t)cap * CSPH_NSTATE, &st));
