@@ -37,3 +37,8 @@ set_tests_properties(paraview_sod_planar PROPERTIES FIXTURES_REQUIRED sod_planar
 add_test(NAME bad_input COMMAND ${SRC}/test/check_bad_input.sh $<TARGET_FILE:csph_exe> ${SRC} ${CMAKE_BINARY_DIR}/test-output/bad)
 add_test(NAME help_lists_options COMMAND ${SRC}/test/check_help.sh $<TARGET_FILE:csph_exe> ${SRC})
 set_tests_properties(bad_input help_lists_options PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+
+# checkpoint / restart: bit-identical continuation on the same and on another rank count
+add_test(NAME restart_sod_planar COMMAND ${SRC}/test/check_restart.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts ${CMAKE_BINARY_DIR}/test-output/restart 0.2 0)
+add_test(NAME restart_rk3bs_basic COMMAND ${SRC}/test/check_restart.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_cylindrical.opts ${CMAKE_BINARY_DIR}/test-output/restart_rk 0.1 1e-9 -ts_type rk -ts_rk_type 3bs -ts_adapt_type basic)
+set_tests_properties(restart_sod_planar restart_rk3bs_basic PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")

@@ -5,7 +5,8 @@ Bounds (L1 of density, first-order CSPH, harmonic, cubic kernel, eta = 1.2, comm
 resolution dx = 0.0025): measured values and the convergence they come from are in
 docs/results.md. The first-order scheme's error on these cases is dominated by the shock-jump
 deficit of the continuity equation (docs/method-notes.md), which barely falls with resolution
-(sod_planar: 2.26e-2, 2.17e-2, 2.09e-2 at dx = 0.005, 0.0025, 0.00125), so the bound is the
+(sod_planar: 2.82e-2, 2.17e-2, 2.09e-2 at dx = 0.005, 0.0025, 0.00125;
+sod_cylindrical: 2.96e-2, 2.10e-2, 2.00e-2), so the bound is the
 measured value plus 15 %: it fails on any regression larger than the resolution trend itself.
 """
 import os

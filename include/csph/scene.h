@@ -26,6 +26,7 @@ typedef struct {
   PetscBool p_given;
   PetscReal vel[2];
   PetscReal dx;        /* particle spacing of this body */
+  PetscInt  ncut, cut[CSPH_MAX_BODIES]; /* earlier bodies cut out of this one (a gas around a disk) */
 } CsphBody;
 
 typedef struct {
@@ -41,6 +42,7 @@ typedef struct {
    generates the same points and keeps its share). */
 PETSC_EXTERN PetscErrorCode CsphBodyLattice(const CsphBody *b, CsphLattice lat, PetscInt *n, PetscReal **xy);
 PETSC_EXTERN PetscBool      CsphBodiesOverlap(const CsphBody *a, const CsphBody *b);
+PETSC_EXTERN PetscBool      CsphBodyContains(const CsphBody *b, PetscReal x, PetscReal y);
 
 #ifdef __cplusplus
 }

@@ -28,7 +28,18 @@ typedef struct {
   PetscInt    *owner;  /* coarse cell -> rank */
   PetscInt     ncap;
   PetscReal    reach;  /* coarse cell side lower bound */
+  PetscBool    grid_valid;
+  /* load balancing */
+  PetscInt     balance;          /* CsphBalanceType */
+  PetscReal    balance_threshold; /* repartition when max/mean load exceeds this */
+  PetscReal    imbalance;        /* max/mean particles per rank after the last decomposition */
+  PetscReal    imbalance_max;    /* largest seen over the run, after balancing */
+  PetscReal    imbalance0;       /* after the first decomposition */
+  PetscInt     repartitions;
 } CsphHalo;
+
+typedef enum { CSPH_BALANCE_NONE = 0, CSPH_BALANCE_SLAB = 1, CSPH_BALANCE_METIS = 2 } CsphBalanceType;
+PETSC_EXTERN const char *CsphBalanceNames[];
 
 /* Arrays of one RHS evaluation: owned [0, nown), halo [nown, nown + nhalo), mirror ghosts after. */
 typedef struct {
@@ -49,6 +60,12 @@ typedef struct {
 typedef struct {
   PetscReal mass, mom[2], energy;
 } CsphTotals;
+
+/* Where the time loop stands; all of it goes into a checkpoint. */
+typedef struct {
+  PetscReal t, dt_next, t_out, t_ck;
+  PetscInt  step;
+} CsphLoop;
 
 typedef struct CsphSim {
   MPI_Comm     comm;
@@ -76,7 +93,10 @@ typedef struct CsphSim {
   /* output */
   char         outdir[PETSC_MAX_PATH_LEN];
   PetscInt     nsnap, snap;
-  PetscReal    output_dt, progress_dt;
+  PetscReal    output_dt, progress_dt, checkpoint_dt;
+  char         restart[PETSC_MAX_PATH_LEN];
+  CsphLoop     loop;
+  PetscBool    restarted;
   FILE        *diag;
   PetscReal   *snap_times;
   PetscInt     snap_cap;
@@ -122,6 +142,8 @@ PETSC_EXTERN PetscErrorCode CsphOutputSnapshot(CsphSim *sim, PetscReal t, PetscI
 PETSC_EXTERN PetscErrorCode CsphOutputDiagnostics(CsphSim *sim, PetscReal t, PetscReal dt, PetscInt step);
 PETSC_EXTERN PetscErrorCode CsphOutputFinish(CsphSim *sim, PetscReal t);
 PETSC_EXTERN PetscErrorCode CsphErrorHandlerPush(void);
+PETSC_EXTERN PetscErrorCode CsphCheckpointWrite(CsphSim *sim, const char *name);
+PETSC_EXTERN PetscErrorCode CsphCheckpointRead(CsphSim *sim);
 PETSC_EXTERN PetscErrorCode CsphOptionsChoice(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, const char *opt, const char *help, const char *const *names, PetscInt *value, PetscBool *set);
 #define CsphChoice(comm, opt, help, names, value, set) CsphOptionsChoice(PetscOptionsObject, comm, opt, help, names, value, set)
 

@@ -31,9 +31,17 @@ PetscErrorCode CsphSimSetUp(CsphSim *sim)
   PetscFunctionBegin;
   PetscCall(PetscLogStagePush(sim->st_setup));
   PetscCall(CsphParticlesCreate(sim->comm, &sim->sw));
-  PetscCall(CsphSceneGenerate(sim));
+  if (sim->restart[0]) PetscCall(CsphCheckpointRead(sim));
+  else {
+    PetscCall(CsphSceneGenerate(sim));
+    sim->loop.t     = 0;
+    sim->loop.step  = 0;
+    sim->loop.t_out = sim->output_dt;
+    sim->loop.t_ck  = sim->checkpoint_dt;
+  }
   PetscCall(CsphDecompose(sim));
   PetscCall(CsphHaloBuild(sim));
+  sim->halo.imbalance0 = sim->halo.imbalance;
   PetscCall(PetscLogStagePop());
   PetscFunctionReturn(0);
 }
@@ -71,33 +79,33 @@ static PetscErrorCode CheckFinite(CsphSim *sim, const PetscReal *X, PetscReal t,
 
 PetscErrorCode CsphSimRun(CsphSim *sim)
 {
-  PetscReal      t = 0.0, dt_next = 0.0, t_out;
-  PetscInt       step = 0;
+  CsphLoop      *L = &sim->loop;
   PetscLogDouble last;
   TSAdapt        adapt;
   PetscBool      fixed;
+  const PetscReal eps = 1e-12 * sim->t_end;
 
   PetscFunctionBegin;
   PetscCall(PetscTime(&sim->wall0));
   last = sim->wall0;
   PetscCall(PetscLogStagePush(sim->st_run));
-  PetscCall(CsphOutputSnapshot(sim, t, step));
-  PetscCall(CsphOutputDiagnostics(sim, t, 0.0, step));
+  if (!sim->restarted) {
+    PetscCall(CsphOutputSnapshot(sim, L->t, L->step));
+    PetscCall(CsphOutputDiagnostics(sim, L->t, 0.0, L->step));
+  }
   PetscCall(TSGetAdapt(sim->ts, &adapt));
   PetscCall(PetscObjectTypeCompare((PetscObject)adapt, TSADAPTNONE, &fixed));
-  sim->output_dt = sim->t_end / sim->nsnap;
-  t_out          = sim->output_dt;
-  while (t < sim->t_end * (1 - 1e-12)) {
+  while (L->t < sim->t_end - eps) {
     const PetscScalar *x;
-    PetscReal          dt, t0 = t;
+    PetscReal          dt, t0 = L->t;
 
     PetscCall(DMSwarmCreateGlobalVectorFromField(sim->sw, CSPH_FIELD_STATE, &sim->X));
     PetscCall(VecGetArrayRead(sim->X, &x));
     PetscCall(CsphComputeDt(sim, x, &sim->dt_cfl));
     PetscCall(VecRestoreArrayRead(sim->X, &x));
-    dt = (fixed || dt_next <= 0) ? sim->dt_cfl : PetscMin(dt_next, sim->dt_cfl);
+    dt = (fixed || L->dt_next <= 0) ? sim->dt_cfl : PetscMin(L->dt_next, sim->dt_cfl);
     if (!fixed) PetscCall(TSAdaptSetStepLimits(adapt, sim->dt_min, sim->dt_cfl));
-    if (dt < sim->dt_min) SETERRQ(sim->comm, PETSC_ERR_NOT_CONVERGED, "time step %g below -csph_dt_min %g at t = %g, step %" PetscInt_FMT, (double)dt, (double)sim->dt_min, (double)t, step);
+    if (dt < sim->dt_min) SETERRQ(sim->comm, PETSC_ERR_NOT_CONVERGED, "time step %g below -csph_dt_min %g at t = %g, step %" PetscInt_FMT, (double)dt, (double)sim->dt_min, (double)L->t, L->step);
     {
       /* a fresh DMShell per step: work vectors that TS and TSAdapt take from the DM then have
          the size of the migrated swarm */
@@ -108,34 +116,38 @@ PetscErrorCode CsphSimRun(CsphSim *sim)
       PetscCall(DMDestroy(&shell));
       PetscCall(TSSetRHSFunction(sim->ts, NULL, CsphRHS, sim));
     }
-    PetscCall(TSSetTime(sim->ts, t));
+    PetscCall(TSSetTime(sim->ts, L->t));
     PetscCall(TSSetTimeStep(sim->ts, dt));
-    PetscCall(TSSetMaxTime(sim->ts, PetscMin(t_out, sim->t_end)));
-    PetscCall(TSSetStepNumber(sim->ts, step));
-    PetscCall(TSSetMaxSteps(sim->ts, step + 1));
+    PetscCall(TSSetMaxTime(sim->ts, PetscMin(L->t_out, sim->t_end)));
+    PetscCall(TSSetStepNumber(sim->ts, L->step));
+    PetscCall(TSSetMaxSteps(sim->ts, L->step + 1));
     PetscCall(TSRestartStep(sim->ts));
     PetscCall(TSSolve(sim->ts, sim->X));
-    PetscCall(TSGetTime(sim->ts, &t));
-    PetscCall(TSGetStepNumber(sim->ts, &step));
-    PetscCall(TSGetTimeStep(sim->ts, &dt_next));
+    PetscCall(TSGetTime(sim->ts, &L->t));
+    PetscCall(TSGetStepNumber(sim->ts, &L->step));
+    PetscCall(TSGetTimeStep(sim->ts, &L->dt_next));
     PetscCall(VecGetArrayRead(sim->X, &x));
-    PetscCall(CheckFinite(sim, x, t, step));
+    PetscCall(CheckFinite(sim, x, L->t, L->step));
     PetscCall(VecRestoreArrayRead(sim->X, &x));
     PetscCall(TSReset(sim->ts));
     PetscCall(DMSwarmDestroyGlobalVectorFromField(sim->sw, CSPH_FIELD_STATE, &sim->X));
-    sim->steps = step;
+    sim->steps = L->step;
 
-    PetscCall(CsphOutputDiagnostics(sim, t, t - t0, step));
-    if (t >= t_out * (1 - 1e-12) || t >= sim->t_end * (1 - 1e-12)) {
-      PetscCall(CsphOutputSnapshot(sim, t, step));
-      t_out = PetscMin(sim->t_end, t_out + sim->output_dt);
+    PetscCall(CsphOutputDiagnostics(sim, L->t, L->t - t0, L->step));
+    if (L->t >= L->t_out - eps || L->t >= sim->t_end - eps) {
+      PetscCall(CsphOutputSnapshot(sim, L->t, L->step));
+      while (L->t_out <= L->t + eps) L->t_out += sim->output_dt; /* not clipped to t_end: a restart may go further */
     }
-    PetscCall(Progress(sim, step, t, t - t0, &last, PETSC_FALSE));
+    if (sim->checkpoint_dt > 0 && L->t >= L->t_ck - eps) {
+      L->t_ck += sim->checkpoint_dt;
+      PetscCall(CsphCheckpointWrite(sim, "checkpoint.h5"));
+    }
+    PetscCall(Progress(sim, L->step, L->t, L->t - t0, &last, PETSC_FALSE));
     PetscCall(CsphDecompose(sim));
     PetscCall(CsphHaloBuild(sim));
   }
-  if (sim->progress_dt > 0) PetscCall(Progress(sim, step, t, 0.0, &last, PETSC_TRUE));
-  PetscCall(CsphOutputFinish(sim, t));
+  if (sim->progress_dt > 0) PetscCall(Progress(sim, L->step, L->t, 0.0, &last, PETSC_TRUE));
+  PetscCall(CsphOutputFinish(sim, L->t));
   PetscCall(PetscLogStagePop());
   PetscFunctionReturn(0);
 }

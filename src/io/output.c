@@ -3,7 +3,7 @@
    per-step diagnostics table and run.json with the run's figures. Files are written under a
    temporary name and renamed, so a crash never leaves a half-written one behind. */
 #include <csph/sim.h>
-#include <hdf5.h>
+#include "h5rows.h"
 #include <dirent.h>
 #include <errno.h>
 #include <string.h>
@@ -52,11 +52,13 @@ PetscErrorCode CsphOutputPrepare(CsphSim *sim)
   PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, sim->comm));
   if (err) CsphInputError(sim->comm, "-csph_output: cannot write to '%s' (%s)", sim->outdir, strerror(err));
   if (sim->rank == 0) {
+    /* snapshots of an earlier run go; after a restart only those past the checkpoint */
     DIR *d = opendir(sim->outdir);
     if (d) {
       struct dirent *de;
       while ((de = readdir(d))) {
-        if (!strncmp(de->d_name, "snap_", 5)) {
+        int k;
+        if (sscanf(de->d_name, "snap_%d.h5", &k) == 1 && (!sim->restarted || k >= sim->snap)) {
           PetscCall(PetscSNPrintf(probe, sizeof(probe), "%s/%s", sim->outdir, de->d_name));
           unlink(probe);
         }
@@ -64,6 +66,26 @@ PetscErrorCode CsphOutputPrepare(CsphSim *sim)
       closedir(d);
     }
     PetscCall(PetscSNPrintf(probe, sizeof(probe), "%s/diagnostics.csv", sim->outdir));
+    if (sim->restarted) {
+      /* keep the rows up to the checkpoint's step, continue from there */
+      FILE *old = fopen(probe, "r");
+      char  line[1024];
+      sim->diag = fopen(probe, "r+");
+      if (old && sim->diag) {
+        long keep = 0;
+        while (fgets(line, sizeof(line), old)) {
+          long st;
+          if (line[0] == '#' || line[0] == 's' || (sscanf(line, "%ld,", &st) == 1 && st <= sim->loop.step)) keep = ftell(old);
+          else break;
+        }
+        fclose(old);
+        PetscCheck(!ftruncate(fileno(sim->diag), keep), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot truncate %s", probe);
+        fseek(sim->diag, 0, SEEK_END);
+        PetscFunctionReturn(0);
+      }
+      if (old) fclose(old);
+      if (sim->diag) fclose(sim->diag);
+    }
     sim->diag = fopen(probe, "w");
     PetscCheck(sim->diag, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open %s", probe);
     fprintf(sim->diag, "# csph diagnostics of case %s: totals over all particles (mass-weighted sums; E = e + |U|^2/2)\n", sim->name);
@@ -71,53 +93,6 @@ PetscErrorCode CsphOutputPrepare(CsphSim *sim)
     fprintf(sim->diag, "step,t,dt,mass,momentum_x,momentum_y,energy,d_mass,d_momentum_x,d_momentum_y,d_energy,wall\n");
   }
   PetscFunctionReturn(0);
-}
-
-/* File dataspace of N rows x ncomp with this rank's rows selected: the sorted ids sid[0..n)
-   as contiguous runs (particles of one rank are mostly runs of consecutive ids, so the
-   selection stays small, unlike a point selection). */
-static hid_t RowSpace(const PetscInt *sid, PetscInt n, PetscInt ncomp, PetscInt N)
-{
-  hsize_t dims[2] = {(hsize_t)N, (hsize_t)ncomp};
-  hid_t   fs      = H5Screate_simple(ncomp > 1 ? 2 : 1, dims, NULL);
-  if (n == 0) { H5Sselect_none(fs); return fs; }
-  for (PetscInt i = 0, first = 1; i < n;) {
-    PetscInt j = i + 1;
-    while (j < n && sid[j] == sid[j - 1] + 1) j++;
-    hsize_t start[2] = {(hsize_t)sid[i], 0}, count[2] = {(hsize_t)(j - i), (hsize_t)ncomp};
-    H5Sselect_hyperslab(fs, first ? H5S_SELECT_SET : H5S_SELECT_OR, start, NULL, count, NULL);
-    first = 0;
-    i     = j;
-  }
-  return fs;
-}
-
-/* One dataset, written collectively from a buffer in sorted-id order. */
-static PetscErrorCode WriteRows(hid_t file, const char *name, hid_t type, hid_t fs, const void *buf, PetscInt n, PetscInt ncomp)
-{
-  hsize_t cnt = (hsize_t)(n * ncomp);
-  hid_t   ms, ds, xfer, sp;
-
-  PetscFunctionBegin;
-  sp = H5Scopy(fs);
-  H5Sselect_all(sp);
-  ds = H5Dcreate2(file, name, type, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  H5Sclose(sp);
-  PetscCheck(ds >= 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "H5Dcreate2 %s failed", name);
-  ms = H5Screate_simple(1, &cnt, NULL);
-  if (n == 0) H5Sselect_none(ms);
-  xfer = H5Pcreate(H5P_DATASET_XFER);
-  H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
-  PetscCheck(H5Dwrite(ds, type, ms, fs, xfer, buf) >= 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "H5Dwrite %s failed", name);
-  H5Pclose(xfer); H5Sclose(ms); H5Dclose(ds);
-  PetscFunctionReturn(0);
-}
-
-static void Attr(hid_t file, const char *name, hid_t type, const void *v)
-{
-  hid_t s = H5Screate(H5S_SCALAR), a = H5Acreate2(file, name, type, s, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, type, v);
-  H5Aclose(a); H5Sclose(s);
 }
 
 static PetscErrorCode WriteXDMF(CsphSim *sim)
@@ -194,19 +169,19 @@ PetscErrorCode CsphOutputSnapshot(CsphSim *sim, PetscReal t, PetscInt step)
   file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
   H5Pclose(fapl);
   PetscCheck(file >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s", tmp);
-  Attr(file, "time", H5T_NATIVE_DOUBLE, &t);
-  Attr(file, "step", H5T_NATIVE_LLONG, &stp);
-  fs1 = RowSpace(sid, n, 1, sim->nglobal);
-  fs2 = RowSpace(sid, n, 2, sim->nglobal);
-  PetscCall(WriteRows(file, "position", H5T_NATIVE_DOUBLE, fs2, pos, n, 2));
-  PetscCall(WriteRows(file, "velocity", H5T_NATIVE_DOUBLE, fs2, vel, n, 2));
+  CsphH5Attr(file, "time", H5T_NATIVE_DOUBLE, &t);
+  CsphH5Attr(file, "step", H5T_NATIVE_LLONG, &stp);
+  fs1 = CsphH5RowSpace(sid, n, 1, sim->nglobal);
+  fs2 = CsphH5RowSpace(sid, n, 2, sim->nglobal);
+  PetscCall(CsphH5WriteRows(file, "position", H5T_NATIVE_DOUBLE, fs2, pos, n, 2));
+  PetscCall(CsphH5WriteRows(file, "velocity", H5T_NATIVE_DOUBLE, fs2, vel, n, 2));
   {
     static const char *names[] = {"density", "pressure", "internal_energy", "mass", "h"};
-    for (int k = 0; k < 5; k++) PetscCall(WriteRows(file, names[k], H5T_NATIVE_DOUBLE, fs1, sc[k], n, 1));
+    for (int k = 0; k < 5; k++) PetscCall(CsphH5WriteRows(file, names[k], H5T_NATIVE_DOUBLE, fs1, sc[k], n, 1));
   }
-  PetscCall(WriteRows(file, "material", H5T_NATIVE_INT, fs1, mat, n, 1));
-  PetscCall(WriteRows(file, "rank", H5T_NATIVE_INT, fs1, rank, n, 1));
-  PetscCall(WriteRows(file, "id", H5T_NATIVE_LLONG, fs1, id, n, 1));
+  PetscCall(CsphH5WriteRows(file, "material", H5T_NATIVE_INT, fs1, mat, n, 1));
+  PetscCall(CsphH5WriteRows(file, "rank", H5T_NATIVE_INT, fs1, rank, n, 1));
+  PetscCall(CsphH5WriteRows(file, "id", H5T_NATIVE_LLONG, fs1, id, n, 1));
   H5Sclose(fs1); H5Sclose(fs2);
   H5Fclose(file);
   PetscCallMPI(MPI_Barrier(sim->comm));
@@ -279,6 +254,7 @@ PetscErrorCode CsphOutputFinish(CsphSim *sim, PetscReal t)
     PetscCheck(f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write %s", tmp);
     fprintf(f, "{\n  \"case\": \"%s\",\n  \"geometry\": \"%s\",\n  \"scheme\": \"%s\",\n  \"kernel\": \"%s\",\n  \"particles\": %d,\n  \"ranks\": %d,\n  \"steps\": %d,\n", sim->name, CsphGeometryNames[sim->geom], sim->scheme.name, sim->kernel.name, (int)sim->nglobal, (int)sim->size, (int)sim->steps);
     fprintf(f, "  \"t_end\": %.17g,\n  \"wall_seconds\": %.6f,\n  \"snapshots\": %d,\n  \"energy_drift\": %.6e,\n  \"reference\": \"%s\",\n  \"xdmf\": \"%s.xmf\",\n", (double)t, (double)sim->wall, (int)sim->snap, (double)(a->energy != 0 ? (b->energy - a->energy) / PetscAbsReal(a->energy) : 0), sim->reference, sim->name);
+    fprintf(f, "  \"balance\": \"%s\",\n  \"imbalance_initial\": %.4f,\n  \"imbalance_final\": %.4f,\n  \"imbalance_max\": %.4f,\n  \"repartitions\": %d,\n", CsphBalanceNames[sim->halo.balance], (double)sim->halo.imbalance0, (double)sim->halo.imbalance, (double)sim->halo.imbalance_max, (int)sim->halo.repartitions);
     fprintf(f, "  \"particle_steps_per_second_per_core\": %.6e,\n  \"peak_rss_bytes\": %.0f,\n  \"bytes_per_particle\": %.1f\n}\n", sim->wall > 0 ? (double)sim->nglobal * sim->steps / (sim->wall * sim->size) : 0.0, mem[1], mem[0] / (double)sim->nglobal);
     fclose(f);
   }

@@ -21,6 +21,13 @@ PetscBool CsphBodiesOverlap(const CsphBody *a, const CsphBody *b)
   return dx * dx + dy * dy < b->radius * b->radius ? PETSC_TRUE : PETSC_FALSE;
 }
 
+PetscBool CsphBodyContains(const CsphBody *b, PetscReal x, PetscReal y)
+{
+  if (b->shape == CSPH_SHAPE_RECT) return (x >= b->box[0] && x < b->box[1] && y >= b->box[2] && y < b->box[3]) ? PETSC_TRUE : PETSC_FALSE;
+  PetscReal dx = x - b->centre[0], dy = y - b->centre[1];
+  return dx * dx + dy * dy < b->radius * b->radius ? PETSC_TRUE : PETSC_FALSE;
+}
+
 /* Lattice points of a body and the area each stands for. Rectangles are tiled exactly
    (spacing adjusted to fit a whole number of rows); disks keep the lattice points inside. */
 PetscErrorCode CsphBodyLattice(const CsphBody *b, CsphLattice lat, PetscInt *n, PetscReal **xy)
@@ -149,12 +156,30 @@ PetscErrorCode CsphSceneSetFromOptions(CsphSim *sim)
     b->dx = sc->dx;
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_dx", k));
     PetscCall(PetscOptionsReal(opt, "Particle spacing of this body", "", b->dx, &b->dx, NULL));
-    CsphRequire(sim, !(!(b->dx > 0)), "%s: spacing must be positive, got %g", opt, (double)b->dx);
-    for (PetscInt j = 0; j < k; j++)
-      CsphRequire(sim, !(CsphBodiesOverlap(&sc->body[j], b)), "-csph_body%" PetscInt_FMT "_*: body %" PetscInt_FMT " overlaps body %" PetscInt_FMT, k, k, j);
+    CsphRequire(sim, b->dx > 0, "%s: spacing must be positive, got %g", opt, (double)b->dx);
+    b->ncut = CSPH_MAX_BODIES;
+    PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_cut", k));
+    PetscCall(PetscOptionsIntArray(opt, "Earlier bodies cut out of this one (indices)", "", b->cut, &b->ncut, &set));
+    if (!set) b->ncut = 0;
+    for (PetscInt j = 0; j < b->ncut; j++) CsphRequire(sim, b->cut[j] >= 0 && b->cut[j] < k, "%s: body %" PetscInt_FMT " can only cut earlier bodies 0..%" PetscInt_FMT ", got %" PetscInt_FMT, opt, k, k - 1, b->cut[j]);
+    for (PetscInt j = 0; j < k; j++) {
+      PetscBool cut = PETSC_FALSE;
+      for (PetscInt q = 0; q < b->ncut; q++) cut = (PetscBool)(cut || b->cut[q] == j);
+      CsphRequire(sim, cut || !CsphBodiesOverlap(&sc->body[j], b), "-csph_body%" PetscInt_FMT "_*: body %" PetscInt_FMT " overlaps body %" PetscInt_FMT " (cut it out with -csph_body%" PetscInt_FMT "_cut %" PetscInt_FMT ")", k, k, j, k, j);
+    }
   }
   PetscOptionsEnd();
   PetscFunctionReturn(0);
+}
+
+/* A lattice point of body b is kept unless it lies on the far side of the axis or inside a body
+   cut out of b. */
+static PetscBool KeepPoint(const CsphSim *sim, const CsphBody *b, PetscReal x, PetscReal y)
+{
+  if (sim->geom == CSPH_GEOM_AXISYMMETRIC && x <= 0) return PETSC_FALSE;
+  for (PetscInt q = 0; q < b->ncut; q++)
+    if (CsphBodyContains(&sim->scene.body[b->cut[q]], x, y)) return PETSC_FALSE;
+  return PETSC_TRUE;
 }
 
 /* Fills the swarm: every rank runs the deterministic lattice and keeps a contiguous block of
@@ -172,7 +197,7 @@ PetscErrorCode CsphSceneGenerate(CsphSim *sim)
     PetscInt   n, keep = 0;
     PetscReal *xy;
     PetscCall(CsphBodyLattice(&sc->body[b], sc->lattice, &n, &xy));
-    for (PetscInt i = 0; i < n; i++) keep += !(axi && xy[3 * i] <= 0);
+    for (PetscInt i = 0; i < n; i++) keep += KeepPoint(sim, &sc->body[b], xy[3 * i], xy[3 * i + 1]);
     PetscCall(PetscFree(xy));
     ntot += keep;
   }
@@ -193,7 +218,7 @@ PetscErrorCode CsphSceneGenerate(CsphSim *sim)
     PetscCall(CsphBodyLattice(body, sc->lattice, &n, &xy));
     for (PetscInt i = 0; i < n; i++) {
       const PetscReal x = xy[3 * i], y = xy[3 * i + 1], A = xy[3 * i + 2];
-      if (axi && x <= 0) continue;
+      if (!KeepPoint(sim, body, x, y)) continue;
       for (int d = 0; d < 2 && sim->domain.set; d++) {
         const PetscReal v = d ? y : x;
         if ((sim->domain.bc[d][0] != CSPH_BC_NONE && v < sim->domain.lo[d]) || (sim->domain.bc[d][1] != CSPH_BC_NONE && v > sim->domain.hi[d]))
