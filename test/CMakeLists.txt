@@ -1,7 +1,7 @@
 find_package(Catch2 2 REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-add_executable(csph_tests test_main.cpp test_kernel.cpp test_riemann.cpp test_scheme.cpp)
+add_executable(csph_tests test_main.cpp test_kernel.cpp test_riemann.cpp test_scheme.cpp test_gradient.cpp)
 target_link_libraries(csph_tests PRIVATE csph Catch2::Catch2 MPI::MPI_CXX)
 
 set(MPIRUN_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
@@ -10,8 +10,8 @@ set(SRC ${CMAKE_SOURCE_DIR})
 
 # unit and scheme tests, serial and on 2 ranks
 add_test(NAME unit COMMAND csph_tests)
-add_test(NAME unit_mpi2 COMMAND mpiexec -n 2 $<TARGET_FILE:csph_tests> "[uniform],[conservation]")
-add_test(NAME unit_mpi3 COMMAND mpiexec -n 3 $<TARGET_FILE:csph_tests> "[uniform],[conservation]")
+add_test(NAME unit_mpi2 COMMAND mpiexec -n 2 $<TARGET_FILE:csph_tests> "[uniform],[conservation],[gradient]")
+add_test(NAME unit_mpi3 COMMAND mpiexec -n 3 $<TARGET_FILE:csph_tests> "[uniform],[conservation],[gradient]")
 set_tests_properties(unit unit_mpi2 unit_mpi3 PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 
 # cases: run, then check the L1 error against the exact / reference solution

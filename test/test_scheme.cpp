@@ -51,8 +51,9 @@ TEST_CASE("a uniform state at rest stays at rest in planar geometry with walls a
 
 TEST_CASE("a uniform state at rest next to the axis: exact in the axis zone, bounded by the lattice defect elsewhere", "[uniform][axis]")
 {
+  for (const char *variant : {"", " -csph_correction kgc", " -csph_correction kgc -csph_reconstruction muscl"})
   for (const char *scheme : {"harmonic", "arithmetic", "geometric", "parshikov2000"}) {
-    std::string opts = std::string(kGas) + " -csph_geometry axisymmetric -csph_scheme " + scheme +
+    std::string opts = std::string(kGas) + variant + " -csph_geometry axisymmetric -csph_scheme " + scheme +
                        " -csph_dx 0.01 -csph_domain 0,0.3,0,0.1 -csph_bc_xhi wall -csph_bc_ylo periodic -csph_bc_yhi periodic"
                        " -csph_nbodies 1 -csph_body0_box 0,0.3,0,0.1 -csph_body0_rho 1 -csph_body0_p 1";
     CsphSim *sim = MakeSim(opts);
@@ -67,7 +68,8 @@ TEST_CASE("a uniform state at rest next to the axis: exact in the axis zone, bou
       if (p->beta == 1.0 || !sim->scheme.conservative) zone = std::fmax(zone, ar * p->h);
       else hoop = std::fmax(hoop, ar * p->r);
     }
-    INFO(scheme << ": lattice defect " << defect << ", max |dUr/dt| r rho/P " << GlobalMax(hoop));
+    INFO(scheme << variant << ": lattice defect " << defect << ", max |dUr/dt| r rho/P " << GlobalMax(hoop));
+    PetscPrintf(PETSC_COMM_WORLD, "uniform state, %s%s: max |dUr/dt| r rho/P = %.3e (lattice defect %.3e)\n", scheme, variant, GlobalMax(hoop), defect);
     CHECK(GlobalMax(zero) < 1e-12);
     // parshikov2000 (and every scheme inside the axis zone) uses the cross-sections S_b as
     // they stand: a uniform lattice cancels exactly
@@ -75,7 +77,18 @@ TEST_CASE("a uniform state at rest next to the axis: exact in the axis zone, bou
     // conservative schemes: the hoop term P/(rho r) is balanced by the lattice sum X, so the
     // residual is (1 - X) P/(rho r) (the mean radius factor of each scheme changes it by
     // O(h/r)); allow 1.5 times the lattice defect
-    CHECK(GlobalMax(hoop) <= 1.5 * defect);
+    const bool kgc = std::string(variant).find("kgc") != std::string::npos;
+    if (kgc && std::string(scheme) == "harmonic") {
+      // eqs. 15-17 (the harmonic member with L^-1): the harmonic factor is linear in r_b and
+      // the corrected gradient of r is exact, so the hoop term is balanced to round-off
+      CHECK(GlobalMax(hoop) < 1e-11);
+    } else if (kgc) {
+      // arithmetic / geometric factors are not linear in r_b: the correction does not cancel
+      // their residual (measured 1.56 and 0.80 times the lattice defect); allow 2 times
+      CHECK(GlobalMax(hoop) <= 2.0 * defect);
+    } else {
+      CHECK(GlobalMax(hoop) <= 1.5 * defect);
+    }
     CsphSimDestroy(&sim);
   }
 }
@@ -120,28 +133,34 @@ static void Imbalance(CsphSim *sim, double rel[3])
   for (int k = 0; k < 3; k++) rel[k] = std::fabs(s[k]) / s[3 + k];
 }
 
+static const char *kVariants[] = {"", " -csph_reconstruction muscl", " -csph_correction kgc", " -csph_reconstruction muscl -csph_correction kgc"};
+
 TEST_CASE("conservative schemes conserve total momentum and energy to round-off per RHS", "[conservation]")
 {
   double rel[3];
+  for (const char *variant : kVariants)
   for (const char *scheme : {"harmonic", "arithmetic", "geometric"}) {
-    CsphSim *sim = MakeSim(Blob("axisymmetric", scheme));
+    CsphSim *sim = MakeSim(Blob("axisymmetric", scheme) + variant);
     REQUIRE(sim);
     Perturb(sim);
     Imbalance(sim, rel);
-    INFO(scheme << ": z-momentum " << rel[1] << ", energy " << rel[2]);
+    INFO(scheme << variant << ": z-momentum " << rel[1] << ", energy " << rel[2]);
     // round-off of a sum of ~10^4 pair terms of either sign, relative to sum |terms|
     CHECK(rel[1] < 1e-13);
     CHECK(rel[2] < 1e-13);
     CsphSimDestroy(&sim);
   }
-  CsphSim *sim = MakeSim(Blob("planar", "harmonic"));
-  REQUIRE(sim);
-  Perturb(sim);
-  Imbalance(sim, rel);
-  CHECK(rel[0] < 1e-13);
-  CHECK(rel[1] < 1e-13);
-  CHECK(rel[2] < 1e-13);
-  CsphSimDestroy(&sim);
+  for (const char *variant : kVariants) {
+    CsphSim *sim = MakeSim(Blob("planar", "harmonic") + variant);
+    REQUIRE(sim);
+    Perturb(sim);
+    Imbalance(sim, rel);
+    INFO("planar" << variant);
+    CHECK(rel[0] < 1e-13);
+    CHECK(rel[1] < 1e-13);
+    CHECK(rel[2] < 1e-13);
+    CsphSimDestroy(&sim);
+  }
 }
 
 TEST_CASE("parshikov2000 does not conserve: its imbalance is reported", "[conservation]")
@@ -160,7 +179,7 @@ TEST_CASE("parshikov2000 does not conserve: its imbalance is reported", "[conser
 
 TEST_CASE("total z-momentum and energy stay conserved over TS steps", "[conservation][ts]")
 {
-  for (const char *ts : {"-ts_type ssp", "-ts_type rk -ts_rk_type 3bs -ts_adapt_type basic"}) {
+  for (const char *ts : {"-ts_type ssp", "-ts_type rk -ts_rk_type 3bs -ts_adapt_type basic", "-ts_type ssp -csph_reconstruction muscl -csph_correction kgc"}) {
     std::string opts = Blob("axisymmetric", "harmonic") + " -csph_t_end 0.05 -csph_snapshots 1 -csph_output test-output/conservation " + ts;
     CsphSim    *sim  = MakeSim(opts);
     REQUIRE(sim);

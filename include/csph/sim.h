@@ -12,6 +12,7 @@
 #include <csph/neighbours.h>
 #include <csph/boundary.h>
 #include <csph/scene.h>
+#include <csph/reconstruct.h>
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -21,7 +22,7 @@ typedef struct {
   PetscSF      sf;     /* roots: owned particles; leaves: halo slots */
   PetscInt     nleaf;
   PetscReal   *shift;  /* nleaf x 2 periodic shift added on arrival */
-  MPI_Datatype state_type;
+  MPI_Datatype state_type, grad_type;
   /* coarse cells that carry the decomposition */
   PetscReal    lo[2], size[2];
   PetscInt     nc[2];
@@ -48,6 +49,10 @@ typedef struct {
   PetscReal    *mass, *rho0;
   PetscInt     *mat, *id;
   PetscInt64   *key;    /* 4 id + ghost kind: orders cells the same way on every rank */
+  PetscInt     *msrc;   /* per mirror ghost: its source index */
+  PetscInt     *mdim;   /* per mirror ghost: the reflected dimension */
+  CsphGrad     *gu, *gs; /* gradient-pass results, unsorted and cell-sorted (MUSCL/KGC only) */
+  PetscInt      gcap;
   PetscReal    *rho, *e, *P, *c; /* derived for owned + halo */
   CsphPart     *pu, *ps;    /* unsorted and cell-sorted pair records */
   CsphAcc      *acc;        /* accumulators in sorted order */
@@ -79,6 +84,9 @@ typedef struct CsphSim {
   CsphKernel   kernel;
   PetscReal    eta, cfl, t_end, dt_min;
   PetscReal    axis_zone, axis_blend;
+  PetscInt     reconstruction, correction; /* CSPH_RECON_*, CSPH_CORR_* */
+  CsphLimiter  limiter;
+  PetscReal    kgc_eig_min;
   CsphScene    scene;
   CsphDomain   domain;
   char         reference[PETSC_MAX_PATH_LEN];
@@ -107,7 +115,7 @@ typedef struct CsphSim {
   PetscLogDouble wall0;
   PetscInt     steps;
   /* profiling */
-  PetscLogEvent ev_rhs, ev_halo, ev_derive, ev_neigh, ev_pairs, ev_migrate, ev_output, ev_decomp;
+  PetscLogEvent ev_grad, ev_rhs, ev_halo, ev_derive, ev_neigh, ev_pairs, ev_migrate, ev_output, ev_decomp;
   PetscLogStage st_setup, st_run, st_output;
 } CsphSim;
 
@@ -127,6 +135,8 @@ PETSC_EXTERN PetscErrorCode CsphRHSLocal(CsphSim *sim, const PetscReal *X, Petsc
 PETSC_EXTERN PetscErrorCode CsphDerive(CsphSim *sim, PetscInt n);
 PETSC_EXTERN PetscErrorCode CsphAddMirrors(CsphSim *sim);
 PETSC_EXTERN PetscErrorCode CsphPairLoop(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphSortParticles(CsphSim *sim);
+PETSC_EXTERN PetscErrorCode CsphGradients(CsphSim *sim);
 PETSC_EXTERN void           CsphSources(const CsphSim *sim, PetscReal *F);
 PETSC_EXTERN PetscErrorCode CsphComputeDt(CsphSim *sim, const PetscReal *X, PetscReal *dt);
 PETSC_EXTERN PetscErrorCode CsphTotalsCompute(CsphSim *sim, const PetscReal *X, CsphTotals *t);

@@ -69,6 +69,8 @@ PetscErrorCode CsphAddMirrors(CsphSim *sim)
           g->r = rg;
         }
         w->key[m]        = w->key[i] + k + 1;
+        w->msrc[m]       = i;
+        w->mdim[m]       = k;
         m++;
       }
       n = m;

@@ -89,6 +89,8 @@ PetscErrorCode CsphRHSLocal(CsphSim *sim, const PetscReal *X, PetscReal *F)
   /* the same cell size on every rank (see CsphCellListBuild) */
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &w->hmax, 1, MPIU_REAL, MPIU_MAX, sim->comm));
   PetscCall(CsphAddMirrors(sim));
+  PetscCall(CsphSortParticles(sim));
+  if (sim->reconstruction != CSPH_RECON_NONE || sim->correction != CSPH_CORR_NONE) PetscCall(CsphGradients(sim));
   PetscCall(CsphPairLoop(sim));
   for (PetscInt k = 0; k < w->nall; k++) {
     const PetscInt i = w->ps[k].src;

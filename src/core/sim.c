@@ -36,6 +36,7 @@ PetscErrorCode CsphSimCreate(MPI_Comm comm, CsphSim **sim)
   PetscCallMPI(MPI_Comm_rank(comm, &s->rank));
   PetscCallMPI(MPI_Comm_size(comm, &s->size));
   s->halo.state_type = MPI_DATATYPE_NULL;
+  s->halo.grad_type  = MPI_DATATYPE_NULL;
   {
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
@@ -43,7 +44,7 @@ PetscErrorCode CsphSimCreate(MPI_Comm comm, CsphSim **sim)
   }
   /* events and stages are registered once per process, however many simulations it makes */
   static PetscBool     registered = PETSC_FALSE;
-  static PetscLogEvent ev[8];
+  static PetscLogEvent ev[9];
   static PetscLogStage st[2];
   if (!registered) {
     PetscCall(PetscClassIdRegister("csph", &cid));
@@ -55,12 +56,13 @@ PetscErrorCode CsphSimCreate(MPI_Comm comm, CsphSim **sim)
     PetscCall(PetscLogEventRegister("csphMigrate", cid, &ev[5]));
     PetscCall(PetscLogEventRegister("csphDecompose", cid, &ev[6]));
     PetscCall(PetscLogEventRegister("csphOutput", cid, &ev[7]));
+    PetscCall(PetscLogEventRegister("csphGradients", cid, &ev[8]));
     PetscCall(PetscLogStageRegister("csph set-up", &st[0]));
     PetscCall(PetscLogStageRegister("csph time loop", &st[1]));
     registered = PETSC_TRUE;
   }
   s->ev_rhs = ev[0]; s->ev_halo = ev[1]; s->ev_derive = ev[2]; s->ev_neigh = ev[3];
-  s->ev_pairs = ev[4]; s->ev_migrate = ev[5]; s->ev_decomp = ev[6]; s->ev_output = ev[7];
+  s->ev_pairs = ev[4]; s->ev_migrate = ev[5]; s->ev_decomp = ev[6]; s->ev_output = ev[7]; s->ev_grad = ev[8];
   s->st_setup = st[0]; s->st_run = st[1];
   *sim = s;
   PetscFunctionReturn(0);
@@ -103,6 +105,18 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   sim->axis_blend = 1.0;
   PetscCall(PetscOptionsReal("-csph_axis_blend", "Width of the blend from parshikov2000 to the conservative scheme (units of h)", "", sim->axis_blend, &sim->axis_blend, NULL));
   CsphRequire(sim, !(!(sim->axis_blend > 0)), "-csph_axis_blend: must be positive, got %g", (double)sim->axis_blend);
+  sim->reconstruction = CSPH_RECON_NONE;
+  PetscCall(CsphChoice(sim->comm, "-csph_reconstruction", "Contact states: particle values (first order) or MUSCL at the pair midpoint", CsphReconstructionNames, &sim->reconstruction, NULL));
+  {
+    PetscInt lim = 1;
+    PetscCall(CsphChoice(sim->comm, "-csph_limiter", "MUSCL slope limiter", CsphLimiterNames, &lim, NULL));
+    PetscCall(CsphLimiterFromName(CsphLimiterNames[lim], &sim->limiter));
+  }
+  sim->correction = CSPH_CORR_NONE;
+  PetscCall(CsphChoice(sim->comm, "-csph_correction", "Kernel-gradient correction of the contact scheme (eqs. 15-17)", CsphCorrectionNames, &sim->correction, NULL));
+  sim->kgc_eig_min = 0.25;
+  PetscCall(PetscOptionsReal("-csph_kgc_eig_min", "Smallest eigenvalue of the correction matrix L before inversion (free-surface guard)", "", sim->kgc_eig_min, &sim->kgc_eig_min, NULL));
+  CsphRequire(sim, sim->kgc_eig_min > 0 && sim->kgc_eig_min <= 1, "-csph_kgc_eig_min: expected 0 < value <= 1, got %g", (double)sim->kgc_eig_min);
   sim->reference[0] = 0;
   PetscCall(PetscOptionsString("-csph_reference", "Exact or reference answer, passed to scripts/csph_error through run.json", "", sim->reference, sim->reference, sizeof(sim->reference), NULL));
   PetscCall(PetscSNPrintf(sim->outdir, sizeof(sim->outdir), "output/%s", sim->name));

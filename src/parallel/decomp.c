@@ -477,5 +477,6 @@ PetscErrorCode CsphHaloDestroy(CsphHalo *h)
   PetscCall(PetscFree(h->shift));
   PetscCall(PetscFree(h->owner));
   if (h->state_type != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&h->state_type));
+  if (h->grad_type != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&h->grad_type));
   PetscFunctionReturn(0);
 }

@@ -30,6 +30,8 @@ PetscErrorCode CsphWorkReserve(CsphWork *w, PetscInt n)
   GROW(w->mat, old, cap);
   GROW(w->id, old, cap);
   GROW(w->key, old, cap);
+  GROW(w->msrc, old, cap);
+  GROW(w->mdim, old, cap);
   GROW(w->rho, old, cap);
   GROW(w->e, old, cap);
   GROW(w->P, old, cap);
@@ -51,6 +53,10 @@ PetscErrorCode CsphWorkDestroy(CsphWork *w)
   PetscCall(PetscFree(w->mat));
   PetscCall(PetscFree(w->id));
   PetscCall(PetscFree(w->key));
+  PetscCall(PetscFree(w->msrc));
+  PetscCall(PetscFree(w->mdim));
+  PetscCall(PetscFree(w->gu));
+  PetscCall(PetscFree(w->gs));
   PetscCall(PetscFree(w->rho));
   PetscCall(PetscFree(w->e));
   PetscCall(PetscFree(w->P));

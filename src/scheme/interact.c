@@ -1,102 +1,157 @@
-/* The pair loop of the contact-SPH schemes (method.md eqs. 12-14), shared by planar and
+/* The force pass of the contact-SPH schemes (method.md eqs. 12-17), shared by planar and
    axisymmetric geometry: the geometry enters only through V, r, beta in the pair records and
-   through the pair factor K. Each pair within the kernel support is visited once (half stencil
-   over the cell list) and updates both particles; accumulators of ghosts are discarded.
+   the pair factor K. Each pair within the kernel support is visited once (src/neighbours/walk.h)
+   and updates both particles; accumulators of ghosts are discarded.
 
    Sign conventions: e = e_ab = (x_a - x_b)/|x_a - x_b| points from b to a; contact states are
-   projected on e_ba = -e (l = a, r = b); W' = dW/dq < 0, so c_a < 0. */
+   projected on n (e_ba = -e, or L_ab^-1 e_ba with the correction), l = a, r = b;
+   W' = dW/dq < 0, so c_a = V_b K_a W'/h_ab < 0. docs/method-notes.md derives every line. */
 #include <csph/sim.h>
 #include <string.h>
+#include "../neighbours/walk.h"
 
-/* Contributions of pair (a, b) to both accumulators. K_a mixes the conservative pair factor and
-   the near-axis scheme with weight beta_a (docs/method-notes.md). */
-static inline void PairInteract(const CsphPart *a, const CsphPart *b, PetscReal dx, PetscReal dy, PetscReal d, PetscReal gw, CsphPairFactorFn K, CsphRiemannFn rs, CsphAcc *fa, CsphAcc *fb)
+typedef struct {
+  const CsphPart  *ps;
+  const CsphGrad  *gs;
+  CsphAcc         *acc;
+  CsphKernelType   kt;
+  PetscReal        sigma;
+  CsphPairFactorFn K;
+  CsphRiemannFn    rs;
+  CsphLimiterFn    lim;
+} ForceCtx;
+
+static inline PetscReal GradW(const ForceCtx *ctx, PetscReal d, PetscReal hab)
 {
-  const PetscReal  ex = dx / d, ey = dy / d;
+  const PetscReal q  = d / hab;
+  const PetscReal dw = ctx->kt == CSPH_KERNEL_CUBIC ? CsphCubicdW(q) : CsphWendland2dW(q);
+  return ctx->sigma * dw / (hab * hab * hab); /* W'_ab / h_ab */
+}
+
+/* K_a mixes the scheme's pair factor and the near-axis scheme with weight beta_a. */
+static inline void PairFactors(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscReal gw, PetscReal *ca, PetscReal *cb)
+{
+  const PetscReal Ka = (1.0 - a->beta) * ctx->K(a->r, b->r) + a->beta * 2.0 / b->r;
+  const PetscReal Kb = (1.0 - b->beta) * ctx->K(b->r, a->r) + b->beta * 2.0 / a->r;
+  *ca                = b->V * Ka * gw;
+  *cb                = a->V * Kb * gw;
+}
+
+/* First order (eqs. 12-14): particle values are the contact states. */
+static inline void PairFirstOrder(PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal hab, void *vctx)
+{
+  const ForceCtx  *ctx = (const ForceCtx *)vctx;
+  const CsphPart  *a = &ctx->ps[i], *b = &ctx->ps[j];
+  CsphAcc         *fa = &ctx->acc[i], *fb = &ctx->acc[j];
+  const PetscReal  d = PetscSqrtReal(r2), ex = dx / d, ey = dy / d, gw = GradW(ctx, d, hab);
   CsphContactState l, r;
-  PetscReal        Ps, Us;
+  PetscReal        Ps, Us, ca, cb;
 
   l.P = a->P; l.Z = a->Z; l.U = -(a->u[0] * ex + a->u[1] * ey);
   r.P = b->P; r.Z = b->Z; r.U = -(b->u[0] * ex + b->u[1] * ey);
-  if (rs) rs(&l, &r, &Ps, &Us);
+  if (ctx->rs) ctx->rs(&l, &r, &Ps, &Us);
   else CsphRiemannAcoustic(&l, &r, &Ps, &Us);
+  PairFactors(ctx, a, b, gw, &ca, &cb);
+  const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps;
+  fa->deps -= ca * (Us - l.U);
+  fa->du[0] -= ta * ex; fa->du[1] -= ta * ey;
+  fa->dE += ta * Us;
+  fb->deps += cb * (Us - r.U);
+  fb->du[0] += tb * ex; fb->du[1] += tb * ey;
+  fb->dE -= tb * Us;
+}
 
-  {
-    const PetscReal Ka = (1.0 - a->beta) * K(a->r, b->r) + a->beta * 2.0 / b->r;
-    const PetscReal ca = b->V * Ka * gw, ta = ca / a->rho * Ps;
-    fa->deps -= ca * (Us - l.U);
-    fa->du[0] -= ta * ex;
-    fa->du[1] -= ta * ey;
-    fa->dE += ta * Us;
+/* MUSCL and/or correction (eqs. 15-17). muscl, kgc are compile-time constants at the call
+   sites below, so each variant compiles to its own loop. */
+static inline void PairGeneral(PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal hab, const ForceCtx *ctx, PetscBool muscl, PetscBool kgc)
+{
+  const CsphPart *a = &ctx->ps[i], *b = &ctx->ps[j];
+  CsphAcc        *fa = &ctx->acc[i], *fb = &ctx->acc[j];
+  const PetscReal d = PetscSqrtReal(r2), ex = dx / d, ey = dy / d, gw = GradW(ctx, d, hab);
+  PetscReal       ql[CSPH_NQ] = {a->rho, a->P, a->u[0], a->u[1]}, qr[CSPH_NQ] = {b->rho, b->P, b->u[0], b->u[1]};
+  PetscReal       n[2] = {-ex, -ey}, ca, cb, Ps, Us;
+
+  if (muscl) {
+    /* limited states at the pair midpoint: q_l = q_a + lim(grad q_a . (x_b - x_a), q_b - q_a)/2 */
+    const CsphGrad *ga = &ctx->gs[i], *gb = &ctx->gs[j];
+    PetscReal       l2[CSPH_NQ], r2s[CSPH_NQ];
+    for (int k = 0; k < CSPH_NQ; k++) {
+      const PetscReal D = qr[k] - ql[k];
+      l2[k]             = ql[k] + 0.5 * ctx->lim(-(ga->g[k][0] * dx + ga->g[k][1] * dy), D);
+      r2s[k]            = qr[k] - 0.5 * ctx->lim(-(gb->g[k][0] * dx + gb->g[k][1] * dy), D);
+    }
+    /* positivity: a pair whose reconstructed density or pressure is not positive stays first order */
+    if (l2[CSPH_Q_RHO] > 0 && r2s[CSPH_Q_RHO] > 0 && l2[CSPH_Q_P] > 0 && r2s[CSPH_Q_P] > 0)
+      for (int k = 0; k < CSPH_NQ; k++) { ql[k] = l2[k]; qr[k] = r2s[k]; }
   }
-  {
-    const PetscReal Kb = (1.0 - b->beta) * K(b->r, a->r) + b->beta * 2.0 / a->r;
-    const PetscReal cb = a->V * Kb * gw, tb = cb / b->rho * Ps;
-    fb->deps += cb * (Us - r.U);
-    fb->du[0] += tb * ex;
-    fb->du[1] += tb * ey;
-    fb->dE -= tb * Us;
+  if (kgc) {
+    /* symmetric L_ab^-1 = (L_a^-1 + L_b^-1)/2 keeps the pair force antisymmetric */
+    const PetscReal *La = ctx->gs[i].Li, *Lb = ctx->gs[j].Li;
+    const PetscReal  L0 = 0.5 * (La[0] + Lb[0]), L1 = 0.5 * (La[1] + Lb[1]), L2 = 0.5 * (La[2] + Lb[2]);
+    n[0] = -(L0 * ex + L1 * ey);
+    n[1] = -(L1 * ex + L2 * ey);
+  }
+  const PetscReal  Zl = ql[CSPH_Q_RHO] * a->Z / a->rho, Zr = qr[CSPH_Q_RHO] * b->Z / b->rho;
+  CsphContactState l = {ql[CSPH_Q_P], ql[CSPH_Q_UX] * n[0] + ql[CSPH_Q_UY] * n[1], Zl};
+  CsphContactState r = {qr[CSPH_Q_P], qr[CSPH_Q_UX] * n[0] + qr[CSPH_Q_UY] * n[1], Zr};
+  if (ctx->rs) ctx->rs(&l, &r, &Ps, &Us);
+  else CsphRiemannAcoustic(&l, &r, &Ps, &Us);
+  PairFactors(ctx, a, b, gw, &ca, &cb);
+  /* momentum and energy (eqs. 16-17): exact pair exchange of P~* along n and P~* U~* */
+  const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps;
+  fa->du[0] += ta * n[0]; fa->du[1] += ta * n[1];
+  fa->dE += ta * Us;
+  fb->du[0] -= tb * n[0]; fb->du[1] -= tb * n[1];
+  fb->dE -= tb * Us;
+  if (kgc) {
+    /* strain (eq. 15): each side projects with its own L^-1 */
+    const PetscReal *La = ctx->gs[i].Li, *Lb = ctx->gs[j].Li, iz = 1.0 / (Zl + Zr);
+    const PetscReal  na[2] = {-(La[0] * ex + La[1] * ey), -(La[1] * ex + La[2] * ey)};
+    const PetscReal  nb[2] = {Lb[0] * ex + Lb[1] * ey, Lb[1] * ex + Lb[2] * ey};
+    const PetscReal  ula = ql[CSPH_Q_UX] * na[0] + ql[CSPH_Q_UY] * na[1], ura = qr[CSPH_Q_UX] * na[0] + qr[CSPH_Q_UY] * na[1];
+    const PetscReal  ulb = qr[CSPH_Q_UX] * nb[0] + qr[CSPH_Q_UY] * nb[1], urb = ql[CSPH_Q_UX] * nb[0] + ql[CSPH_Q_UY] * nb[1];
+    const PetscReal  Ua = (ula * Zl + ura * Zr + (l.P - r.P)) * iz, Ub = (ulb * Zr + urb * Zl + (r.P - l.P)) * iz;
+    fa->deps -= ca * (Ua - (a->u[0] * na[0] + a->u[1] * na[1]));
+    fb->deps -= cb * (Ub - (b->u[0] * nb[0] + b->u[1] * nb[1]));
+  } else {
+    fa->deps -= ca * (Us - (a->u[0] * n[0] + a->u[1] * n[1]));
+    fb->deps += cb * (Us - (b->u[0] * n[0] + b->u[1] * n[1]));
   }
 }
 
-/* One cell pair (or one cell with itself when self is true). Instantiated per kernel so the
-   kernel derivative inlines. */
-static inline void CellPairs(const CsphPart *ps, CsphAcc *acc, PetscInt i0, PetscInt i1, PetscInt j0, PetscInt j1, PetscBool self, PetscInt nown, CsphKernelType kt, PetscReal sigma, CsphPairFactorFn K, CsphRiemannFn rs)
-{
-  for (PetscInt i = i0; i < i1; i++) {
-    const CsphPart *a     = &ps[i];
-    const PetscBool aghost = a->src >= nown;
-    for (PetscInt j = self ? i + 1 : j0; j < j1; j++) {
-      const CsphPart *b  = &ps[j];
-      const PetscReal dx = a->x[0] - b->x[0], dy = a->x[1] - b->x[1];
-      const PetscReal r2 = dx * dx + dy * dy, hab = 0.5 * (a->h + b->h);
-      if (r2 >= 4.0 * hab * hab || r2 == 0.0) continue;
-      if (aghost && b->src >= nown) continue;
-      const PetscReal d = PetscSqrtReal(r2), q = d / hab;
-      const PetscReal dw = kt == CSPH_KERNEL_CUBIC ? CsphCubicdW(q) : CsphWendland2dW(q);
-      const PetscReal gw = sigma * dw / (hab * hab * hab);
-      PairInteract(a, b, dx, dy, d, gw, K, rs, &acc[i], &acc[j]);
-    }
-  }
-}
+static inline void PairMuscl(PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal hab, void *c) { PairGeneral(i, j, dx, dy, r2, hab, (const ForceCtx *)c, PETSC_TRUE, PETSC_FALSE); }
+static inline void PairKgc(PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal hab, void *c) { PairGeneral(i, j, dx, dy, r2, hab, (const ForceCtx *)c, PETSC_FALSE, PETSC_TRUE); }
+static inline void PairMusclKgc(PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal hab, void *c) { PairGeneral(i, j, dx, dy, r2, hab, (const ForceCtx *)c, PETSC_TRUE, PETSC_TRUE); }
 
-static void PairLoopKernel(const CsphCellList *cl, const CsphPart *ps, CsphAcc *acc, PetscInt nown, CsphKernelType kt, PetscReal sigma, CsphPairFactorFn K, CsphRiemannFn rs)
+/* Cell lists over owned + halo + mirror records, and the cell-sorted copy the passes walk. */
+PetscErrorCode CsphSortParticles(CsphSim *sim)
 {
-  const PetscInt nx = cl->nc[0], ny = cl->nc[1];
-  /* half stencil: self, east, north-west, north, north-east */
-  static const PetscInt off[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  for (PetscInt cy = 0; cy < ny; cy++) {
-    for (PetscInt cx = 0; cx < nx; cx++) {
-      const PetscInt c = cy * nx + cx, i0 = cl->start[c], i1 = cl->start[c + 1];
-      if (i0 == i1) continue;
-      CellPairs(ps, acc, i0, i1, 0, i1, PETSC_TRUE, nown, kt, sigma, K, rs);
-      for (int k = 0; k < 4; k++) {
-        const PetscInt jx = cx + off[k][0], jy = cy + off[k][1];
-        if (jx < 0 || jx >= nx || jy >= ny) continue;
-        const PetscInt cn = jy * nx + jx;
-        CellPairs(ps, acc, i0, i1, cl->start[cn], cl->start[cn + 1], PETSC_FALSE, nown, kt, sigma, K, rs);
-      }
-    }
-  }
+  CsphWork *w = &sim->w;
+
+  PetscFunctionBegin;
+  PetscCall(PetscLogEventBegin(sim->ev_neigh, 0, 0, 0, 0));
+  PetscCall(CsphCellListBuild(&w->cl, w->nall, &w->pu[0].x[0], (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal)), sim->kernel.support * w->hmax, w->key));
+  for (PetscInt k = 0; k < w->nall; k++) w->ps[k] = w->pu[w->cl.order[k]];
+  PetscCall(PetscLogEventEnd(sim->ev_neigh, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode CsphPairLoop(CsphSim *sim)
 {
-  CsphWork     *w  = &sim->w;
-  CsphCellList *cl = &w->cl;
-  /* the acoustic solver is inlined; other registered solvers go through their pointer */
-  CsphRiemannFn rs = sim->riemann.solve == NULL || !strcmp(sim->riemann.name, "acoustic") ? NULL : sim->riemann.solve;
+  CsphWork *w = &sim->w;
+  ForceCtx  ctx;
 
   PetscFunctionBegin;
-  PetscCall(PetscLogEventBegin(sim->ev_neigh, 0, 0, 0, 0));
-  PetscCall(CsphCellListBuild(cl, w->nall, &w->pu[0].x[0], (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal)), sim->kernel.support * w->hmax, w->key));
-  for (PetscInt k = 0; k < w->nall; k++) w->ps[k] = w->pu[cl->order[k]];
-  PetscCall(PetscArrayzero(w->acc, w->nall));
-  PetscCall(PetscLogEventEnd(sim->ev_neigh, 0, 0, 0, 0));
-
   PetscCall(PetscLogEventBegin(sim->ev_pairs, 0, 0, 0, 0));
-  if (sim->kernel.type == CSPH_KERNEL_CUBIC) PairLoopKernel(cl, w->ps, w->acc, w->nown, CSPH_KERNEL_CUBIC, sim->kernel.sigma, sim->pair.K, rs);
-  else PairLoopKernel(cl, w->ps, w->acc, w->nown, CSPH_KERNEL_WENDLAND2, sim->kernel.sigma, sim->pair.K, rs);
+  PetscCall(PetscArrayzero(w->acc, w->nall));
+  ctx.ps = w->ps; ctx.gs = w->gs; ctx.acc = w->acc; ctx.kt = sim->kernel.type; ctx.sigma = sim->kernel.sigma;
+  ctx.K = sim->pair.K; ctx.lim = sim->limiter.f;
+  /* the acoustic solver is inlined; other registered solvers go through their pointer */
+  ctx.rs = !strcmp(sim->riemann.name, "acoustic") ? NULL : sim->riemann.solve;
+  if (sim->reconstruction == CSPH_RECON_MUSCL && sim->correction == CSPH_CORR_KGC) CsphCellWalk(&w->cl, w->ps, w->nown, PairMusclKgc, &ctx);
+  else if (sim->reconstruction == CSPH_RECON_MUSCL) CsphCellWalk(&w->cl, w->ps, w->nown, PairMuscl, &ctx);
+  else if (sim->correction == CSPH_CORR_KGC) CsphCellWalk(&w->cl, w->ps, w->nown, PairKgc, &ctx);
+  else CsphCellWalk(&w->cl, w->ps, w->nown, PairFirstOrder, &ctx);
   PetscCall(PetscLogEventEnd(sim->ev_pairs, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -1,0 +1,55 @@
+/* MUSCL reconstruction and kernel-gradient correction (method.md sec. 4-5, eqs. 15-17).
+
+   The correction matrix of particle a is L_a = sum_b S_b grad_a W_ab (x) (x_b - x_a) with the
+   cross-sections S_b (the particle measure of the r-z half-plane, eq. 5; planar S_b = m_b/rho_b),
+   so the corrected gradient sum_b S_b (F_b - F_a) L_a^-1 grad_a W_ab is exact for linear F.
+   L_a is symmetric positive semi-definite; near free surfaces and the axis its small eigenvalue
+   drops, so eigenvalues below -csph_kgc_eig_min are raised to it before inverting (a
+   continuous fallback that limits the correction to that factor). */
+#ifndef CSPH_RECONSTRUCT_H
+#define CSPH_RECONSTRUCT_H
+#include <petscsys.h>
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum { CSPH_RECON_NONE = 0, CSPH_RECON_MUSCL = 1 };
+enum { CSPH_CORR_NONE = 0, CSPH_CORR_KGC = 1 };
+enum { CSPH_Q_RHO = 0, CSPH_Q_P, CSPH_Q_UX, CSPH_Q_UY, CSPH_NQ };
+
+/* Per-particle result of the gradient pass: L^-1 (xx, xy, yy) and the corrected gradients of
+   rho, P, U^x, U^y. 96 bytes, exchanged through the halo. */
+typedef struct {
+  PetscReal Li[3];
+  PetscReal g[CSPH_NQ][2];
+  PetscReal pad;
+} CsphGrad;
+
+/* Slope limiter: from the particle's own estimate d = grad q . (x_b - x_a) and the pair
+   difference D = q_b - q_a, the limited increment over the full pair distance. */
+typedef PetscReal (*CsphLimiterFn)(PetscReal d, PetscReal D);
+typedef struct {
+  const char   *name;
+  CsphLimiterFn f;
+} CsphLimiter;
+
+static inline PetscReal CsphMinmod(PetscReal d, PetscReal D) { return d * D <= 0 ? 0.0 : (PetscAbsReal(d) < PetscAbsReal(D) ? d : D); }
+static inline PetscReal CsphVanLeer(PetscReal d, PetscReal D) { return d * D <= 0 ? 0.0 : 2.0 * d * D / (d + D); }
+static inline PetscReal CsphMC(PetscReal d, PetscReal D)
+{
+  if (d * D <= 0) return 0.0;
+  PetscReal m = PetscMin(PetscMin(2.0 * PetscAbsReal(d), 2.0 * PetscAbsReal(D)), 0.5 * PetscAbsReal(d + D));
+  return d > 0 ? m : -m;
+}
+
+PETSC_EXTERN const char    *CsphReconstructionNames[];
+PETSC_EXTERN const char    *CsphCorrectionNames[];
+PETSC_EXTERN const char    *CsphLimiterNames[];
+PETSC_EXTERN PetscErrorCode CsphLimiterFromName(const char *name, CsphLimiter *l);
+/* Symmetric 2x2 (xx, xy, yy) inverse with eigenvalues raised to at least emin. */
+PETSC_EXTERN void CsphSymInverseClamped(const PetscReal L[3], PetscReal emin, PetscReal Li[3]);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
