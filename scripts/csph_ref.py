@@ -325,6 +325,28 @@ def reference_profile(kind, prm, x, t, cache=None):
                                         int(prm.get("ncell", 4000)),
                                         int(prm.get("alpha", 1)), cache)
         return tuple(np.interp(x, r, q) for q in (rho, u, p))
+    if kind == "wave":
+        # right-going linear acoustic wave (cases/acoustic_wave.opts): exact solution of the
+        # linearised Euler equations, drho = A rho0 sin(2 pi (x - c t)/lambda)
+        rho0, p0, A, lam = prm["rho0"], prm["p0"], prm["amp"], prm["lambda"]
+        c = np.sqrt(g * p0 / rho0)
+        s = A * np.sin(2 * np.pi * (np.asarray(x) - c * t) / lam)
+        return rho0 * (1 + s), c * s, p0 + c * c * rho0 * s
+    if kind == "noh":
+        # Noh (1987): cold gas at u0 onto the centre; shock speed D = (gamma - 1) u0 / 2,
+        # rho2 = rho0 ((gamma+1)/(gamma-1))^j, p2 = rho2 (gamma - 1) u0^2 / 2 ... with j = 1, 2, 3
+        j, u0, rho0 = int(prm.get("j", 2)), prm.get("u0", 1.0), prm.get("rho0", 1.0)
+        r = np.abs(np.asarray(x, dtype=float))
+        D = 0.5 * (g - 1) * u0
+        rho2 = rho0 * ((g + 1) / (g - 1)) ** j
+        inside = r < D * t
+        rho = np.where(inside, rho2, rho0 * (1 + u0 * t / np.maximum(r, 1e-300)) ** (j - 1))
+        u = np.where(inside, 0.0, -u0)
+        p = np.where(inside, 0.5 * (g - 1) * rho2 * u0 ** 2, 0.0)
+        return rho, u, p
+    if kind == "sedov":
+        import sedov
+        return sedov.sedov_profile(prm["E"], prm.get("rho0", 1.0), g, int(prm.get("j", 2)), t, np.abs(np.asarray(x, dtype=float)))
     raise ValueError("unknown reference kind %r" % kind)
 
 

@@ -35,6 +35,7 @@ int main(int argc, char **argv)
   if (ierr) {
     /* user-input errors are collective: finalize cleanly and exit 2; anything else aborts */
     if (ierr == CSPH_ERR_INPUT) { PetscFinalize(); return 2; }
+    if (ierr == CSPH_ERR_FAIL) { PetscFinalize(); return 3; } /* failed run, reported and saved */
     MPI_Abort(MPI_COMM_WORLD, 1);
     return 1;
   }

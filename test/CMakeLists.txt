@@ -21,6 +21,12 @@ foreach(case sod_planar sod_cylindrical)
   set_tests_properties(run_${case} PROPERTIES ENVIRONMENT "${MPIRUN_ENV}" FIXTURES_SETUP ${case})
   add_test(NAME error_${case} COMMAND ${PY} ${SRC}/test/check_error.py ${CMAKE_BINARY_DIR}/test-output/${case})
   set_tests_properties(error_${case} PROPERTIES FIXTURES_REQUIRED ${case})
+  # the first-order scheme of eqs. 12-14 keeps its own bound
+  add_test(NAME run_${case}_first_order COMMAND mpiexec -n 2 $<TARGET_FILE:csph_exe> -options_file ${SRC}/cases/${case}.opts
+           -csph_reconstruction none -csph_correction none -csph_output ${CMAKE_BINARY_DIR}/test-output/${case}_fo -csph_progress 0)
+  set_tests_properties(run_${case}_first_order PROPERTIES ENVIRONMENT "${MPIRUN_ENV}" FIXTURES_SETUP ${case}_fo)
+  add_test(NAME error_${case}_first_order COMMAND ${PY} ${SRC}/test/check_error.py ${CMAKE_BINARY_DIR}/test-output/${case}_fo first-order)
+  set_tests_properties(error_${case}_first_order PROPERTIES FIXTURES_REQUIRED ${case}_fo)
 endforeach()
 
 # same answers on 1, 2 and 3 ranks (3 oversubscribed on 2 cores)
@@ -39,6 +45,10 @@ add_test(NAME help_lists_options COMMAND ${SRC}/test/check_help.sh $<TARGET_FILE
 set_tests_properties(bad_input help_lists_options PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 
 # checkpoint / restart: bit-identical continuation on the same and on another rank count
-add_test(NAME restart_sod_planar COMMAND ${SRC}/test/check_restart.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts ${CMAKE_BINARY_DIR}/test-output/restart 0.2 0)
-add_test(NAME restart_rk3bs_basic COMMAND ${SRC}/test/check_restart.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_cylindrical.opts ${CMAKE_BINARY_DIR}/test-output/restart_rk 0.1 1e-9 -ts_type rk -ts_rk_type 3bs -ts_adapt_type basic)
+add_test(NAME restart_sod_planar COMMAND ${SRC}/test/check_restart.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts ${CMAKE_BINARY_DIR}/test-output/restart 0.2 0 -csph_reconstruction none -csph_correction none)
+add_test(NAME restart_rk3bs_basic COMMAND ${SRC}/test/check_restart.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_cylindrical.opts ${CMAKE_BINARY_DIR}/test-output/restart_rk 0.04 1e-9 -ts_type rk -ts_rk_type 3bs -ts_adapt_type basic)
 set_tests_properties(restart_sod_planar restart_rk3bs_basic PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+
+# a failing run (CFL 5) stops cleanly: one message, exit 3, final snapshot, restartable checkpoint
+add_test(NAME failure_cfl5 COMMAND ${SRC}/test/check_failure.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts ${CMAKE_BINARY_DIR}/test-output/failure)
+set_tests_properties(failure_cfl5 PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")

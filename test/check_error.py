@@ -13,12 +13,15 @@ import os
 import subprocess
 import sys
 
-BOUNDS = {  # case: (measured L1(rho) at the committed resolution, bound)
-    "sod_planar": (2.170e-2, 2.50e-2),
-    "sod_cylindrical": (2.102e-2, 2.42e-2),
+BOUNDS = {  # (case, variant): (measured L1(rho) at the committed resolution, bound)
+    ("sod_planar", "default"): (3.050e-3, 3.51e-3),
+    ("sod_cylindrical", "default"): (3.184e-3, 3.66e-3),
+    ("sod_planar", "first-order"): (2.170e-2, 2.50e-2),
+    ("sod_cylindrical", "first-order"): (2.102e-2, 2.42e-2),
 }
 
 out = sys.argv[1]
+variant = sys.argv[2] if len(sys.argv) > 2 else "default"
 here = os.path.dirname(os.path.abspath(__file__))
 res = subprocess.run(["/usr/bin/python3", os.path.join(here, "..", "scripts", "csph_error"), out, "--csv"],
                      capture_output=True, text=True)
@@ -28,8 +31,8 @@ if res.returncode:
 header, row = res.stdout.strip().splitlines()[-2:]
 rec = dict(zip(header.split(","), row.split(",")))
 case = rec["case"]
-measured, bound = BOUNDS[case]
+measured, bound = BOUNDS[(case, variant)]
 l1 = float(rec["L1_rho"])
-print(f"{case}: L1(rho) = {l1:.4e} (measured {measured:.3e}, bound {bound:.3e}), L1(u) = {float(rec['L1_u']):.3e}, "
+print(f"{case} ({variant}): L1(rho) = {l1:.4e} (measured {measured:.3e}, bound {bound:.3e}), L1(u) = {float(rec['L1_u']):.3e}, "
       f"L1(p) = {float(rec['L1_p']):.3e}, wall {rec['wall_seconds']} s")
 sys.exit(0 if l1 < bound else 1)

@@ -30,11 +30,12 @@ static double LatticeSum(const char *kernel, double eta)
 }
 
 static const char *kGas = " -csph_materials gas -csph_material_gas_gamma 1.4 -csph_progress 0";
+static const char *kFirstOrder = " -csph_reconstruction none -csph_correction none";
 
 TEST_CASE("a uniform state at rest stays at rest in planar geometry with walls and periodic sides", "[uniform]")
 {
   for (const char *bc : {"wall", "periodic"}) {
-    std::string opts = std::string(kGas) + " -csph_geometry planar -csph_dx 0.01 -csph_domain 0,0.4,0,0.2 -csph_bc_xlo " + bc + " -csph_bc_xhi " + bc +
+    std::string opts = std::string(kGas) + kFirstOrder + " -csph_geometry planar -csph_dx 0.01 -csph_domain 0,0.4,0,0.2 -csph_bc_xlo " + bc + " -csph_bc_xhi " + bc +
                        " -csph_bc_ylo wall -csph_bc_yhi wall -csph_nbodies 1 -csph_body0_box 0,0.4,0,0.2 -csph_body0_rho 1 -csph_body0_p 1";
     CsphSim *sim = MakeSim(opts);
     REQUIRE(sim);
@@ -51,7 +52,7 @@ TEST_CASE("a uniform state at rest stays at rest in planar geometry with walls a
 
 TEST_CASE("a uniform state at rest next to the axis: exact in the axis zone, bounded by the lattice defect elsewhere", "[uniform][axis]")
 {
-  for (const char *variant : {"", " -csph_correction kgc", " -csph_correction kgc -csph_reconstruction muscl"})
+  for (const char *variant : {" -csph_reconstruction none -csph_correction none", " -csph_reconstruction none -csph_correction kgc", " -csph_correction kgc -csph_reconstruction muscl"})
   for (const char *scheme : {"harmonic", "arithmetic", "geometric", "parshikov2000"}) {
     std::string opts = std::string(kGas) + variant + " -csph_geometry axisymmetric -csph_scheme " + scheme +
                        " -csph_dx 0.01 -csph_domain 0,0.3,0,0.1 -csph_bc_xhi wall -csph_bc_ylo periodic -csph_bc_yhi periodic"
@@ -133,7 +134,7 @@ static void Imbalance(CsphSim *sim, double rel[3])
   for (int k = 0; k < 3; k++) rel[k] = std::fabs(s[k]) / s[3 + k];
 }
 
-static const char *kVariants[] = {"", " -csph_reconstruction muscl", " -csph_correction kgc", " -csph_reconstruction muscl -csph_correction kgc"};
+static const char *kVariants[] = {" -csph_reconstruction none -csph_correction none", " -csph_reconstruction muscl -csph_correction none", " -csph_reconstruction none -csph_correction kgc", " -csph_reconstruction muscl -csph_correction kgc"};
 
 TEST_CASE("conservative schemes conserve total momentum and energy to round-off per RHS", "[conservation]")
 {
@@ -179,7 +180,7 @@ TEST_CASE("parshikov2000 does not conserve: its imbalance is reported", "[conser
 
 TEST_CASE("total z-momentum and energy stay conserved over TS steps", "[conservation][ts]")
 {
-  for (const char *ts : {"-ts_type ssp", "-ts_type rk -ts_rk_type 3bs -ts_adapt_type basic", "-ts_type ssp -csph_reconstruction muscl -csph_correction kgc"}) {
+  for (const char *ts : {"-ts_type ssp -csph_reconstruction none -csph_correction none", "-ts_type rk -ts_rk_type 3bs -ts_adapt_type basic", "-ts_type ssp"}) {
     std::string opts = Blob("axisymmetric", "harmonic") + " -csph_t_end 0.05 -csph_snapshots 1 -csph_output test-output/conservation " + ts;
     CsphSim    *sim  = MakeSim(opts);
     REQUIRE(sim);

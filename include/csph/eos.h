@@ -23,7 +23,8 @@ typedef struct {
 struct CsphMaterial {
   char           name[CSPH_NAME_LEN];
   const CsphEOS *eos;
-  PetscReal      gamma; /* ideal gas exponent */
+  PetscReal      gamma; /* adiabatic exponent */
+  PetscReal      pinf;  /* stiffened-gas constant (0: ideal gas) */
 };
 
 PETSC_EXTERN PetscErrorCode CsphEOSFromName(const char *name, const CsphEOS **eos);

@@ -20,13 +20,31 @@ typedef void (*CsphRiemannFn)(const CsphContactState *l, const CsphContactState 
 typedef struct {
   const char   *name;
   CsphRiemannFn solve;
+  PetscBool     shock; /* impedance Z = rho (c + s max(U_l - U_r, 0)) in compression */
 } CsphRiemann;
+
+/* Shock impedance (method.md sec. 4): in compression the acoustic impedance rho c is raised by
+   rho s |dU|, the linear Us-up shock relation, so strong shocks get a contact pressure close
+   to the two-shock solution instead of the acoustic underestimate. */
+static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, PetscReal rhol, PetscReal rhor, PetscReal s)
+{
+  const PetscReal du = l->U - r->U;
+  if (du > 0) {
+    l->Z += rhol * s * du;
+    r->Z += rhor * s * du;
+  }
+}
 
 /* Acoustic solution (method.md sec. 4):
    U* = (U_l Z_l + U_r Z_r + P_l - P_r)/(Z_l + Z_r),
    P* = (P_r Z_l + P_l Z_r - Z_l Z_r (U_r - U_l))/(Z_l + Z_r). */
 static inline void CsphRiemannAcoustic(const CsphContactState *l, const CsphContactState *r, PetscReal *Pstar, PetscReal *Ustar)
 {
+  if (!(l->Z + r->Z > 0)) { /* both sides cold (c = 0, e.g. Noh's initial state): no wave */
+    *Ustar = 0.5 * (l->U + r->U);
+    *Pstar = 0.5 * (l->P + r->P);
+    return;
+  }
   PetscReal iz = 1.0 / (l->Z + r->Z);
   *Ustar       = (l->U * l->Z + r->U * r->Z + (l->P - r->P)) * iz;
   *Pstar       = (r->P * l->Z + l->P * r->Z - l->Z * r->Z * (r->U - l->U)) * iz;

@@ -26,6 +26,7 @@ typedef struct {
   PetscBool p_given;
   PetscReal vel[2];
   PetscReal dx;        /* particle spacing of this body */
+  PetscReal wave[2];   /* plane acoustic wave along x: relative amplitude, wavelength (0: none) */
   PetscInt  ncut, cut[CSPH_MAX_BODIES]; /* earlier bodies cut out of this one (a gas around a disk) */
 } CsphBody;
 

@@ -22,6 +22,7 @@ typedef struct {
   PetscSF      sf;     /* roots: owned particles; leaves: halo slots */
   PetscInt     nleaf;
   PetscReal   *shift;  /* nleaf x 2 periodic shift added on arrival */
+  PetscInt    *scode;  /* per leaf: CsphImageCode of the shift */
   MPI_Datatype state_type, grad_type;
   /* coarse cells that carry the decomposition */
   PetscReal    lo[2], size[2];
@@ -29,6 +30,7 @@ typedef struct {
   PetscInt    *owner;  /* coarse cell -> rank */
   PetscInt     ncap;
   PetscReal    reach;  /* coarse cell side lower bound */
+  PetscReal    hmax;   /* largest smoothing length at the last decomposition */
   PetscBool    grid_valid;
   /* load balancing */
   PetscInt     balance;          /* CsphBalanceType */
@@ -39,6 +41,10 @@ typedef struct {
   PetscInt     repartitions;
 } CsphHalo;
 
+/* Which periodic image (shift counts sx, sy in -3..3) a copy is: part of the sort key that
+   orders cells the same way on every rank (CsphAddMirrors). */
+static inline PetscInt CsphImageCode(PetscInt sx, PetscInt sy) { return (sx + 3) * 7 + (sy + 3); }
+
 typedef enum { CSPH_BALANCE_NONE = 0, CSPH_BALANCE_SLAB = 1, CSPH_BALANCE_METIS = 2 } CsphBalanceType;
 PETSC_EXTERN const char *CsphBalanceNames[];
 
@@ -48,7 +54,7 @@ typedef struct {
   PetscReal    *st;     /* nall x CSPH_NSTATE */
   PetscReal    *mass, *rho0;
   PetscInt     *mat, *id;
-  PetscInt64   *key;    /* 4 id + ghost kind: orders cells the same way on every rank */
+  PetscInt64   *key;    /* (64 id + image code) 4 + mirror kind: orders cells the same way on every rank */
   PetscInt     *msrc;   /* per mirror ghost: its source index */
   PetscInt     *mdim;   /* per mirror ghost: the reflected dimension */
   CsphGrad     *gu, *gs; /* gradient-pass results, unsorted and cell-sorted (MUSCL/KGC only) */
@@ -65,6 +71,16 @@ typedef struct {
 typedef struct {
   PetscReal mass, mom[2], energy;
 } CsphTotals;
+
+/* The first (lowest-id) inadmissible particle of a failed run, the same on every rank. */
+typedef struct {
+  PetscBool local;    /* this rank saw one in the current evaluation */
+  PetscInt  lid;      /* its local index */
+  PetscBool set;      /* collective: the run has failed */
+  PetscInt  id;
+  PetscReal t, x[2], u[2], rho, e, P;
+  char      what[128];
+} CsphFailure;
 
 /* Where the time loop stands; all of it goes into a checkpoint. */
 typedef struct {
@@ -87,6 +103,7 @@ typedef struct CsphSim {
   PetscInt     reconstruction, correction; /* CSPH_RECON_*, CSPH_CORR_* */
   CsphLimiter  limiter;
   PetscReal    kgc_eig_min;
+  PetscReal    shock_s;
   CsphScene    scene;
   CsphDomain   domain;
   char         reference[PETSC_MAX_PATH_LEN];
@@ -105,6 +122,10 @@ typedef struct CsphSim {
   char         restart[PETSC_MAX_PATH_LEN];
   CsphLoop     loop;
   PetscBool    restarted;
+  CsphFailure  fail;
+  PetscReal   *good;      /* state at the start of the current step (the last good state) */
+  PetscInt     good_cap;
+  PetscReal    t_stage;   /* time of the RHS being evaluated */
   FILE        *diag;
   PetscReal   *snap_times;
   PetscInt     snap_cap;
@@ -138,6 +159,7 @@ PETSC_EXTERN PetscErrorCode CsphPairLoop(CsphSim *sim);
 PETSC_EXTERN PetscErrorCode CsphSortParticles(CsphSim *sim);
 PETSC_EXTERN PetscErrorCode CsphGradients(CsphSim *sim);
 PETSC_EXTERN void           CsphSources(const CsphSim *sim, PetscReal *F);
+PETSC_EXTERN PetscErrorCode CsphFailureCheck(CsphSim *sim, PetscReal t, const char *what);
 PETSC_EXTERN PetscErrorCode CsphComputeDt(CsphSim *sim, const PetscReal *X, PetscReal *dt);
 PETSC_EXTERN PetscErrorCode CsphTotalsCompute(CsphSim *sim, const PetscReal *X, CsphTotals *t);
 PETSC_EXTERN PetscErrorCode CsphDecompose(CsphSim *sim);
@@ -159,6 +181,8 @@ PETSC_EXTERN PetscErrorCode CsphOptionsChoice(PetscOptionItems *PetscOptionsObje
 
 /* One-line user errors: the handler prints "csph: error: <msg>" once and the run exits 2. */
 #define CSPH_ERR_INPUT PETSC_ERR_USER_INPUT
+/* A failed run (inadmissible state, time step below the floor): reported once, exit 3. */
+#define CSPH_ERR_FAIL PETSC_ERR_NOT_CONVERGED
 #define CsphInputError(comm, ...) SETERRQ(comm, CSPH_ERR_INPUT, __VA_ARGS__)
 /* Option checks are skipped under -help, so every option is listed even without a case. */
 #define CsphRequire(sim, cond, ...) \

@@ -47,7 +47,7 @@ PetscErrorCode CsphAddMirrors(CsphSim *sim)
   PetscInt        n     = w->nown + w->nhalo;
 
   PetscFunctionBegin;
-  for (PetscInt i = 0; i < n; i++) w->key[i] = 4 * (PetscInt64)w->id[i];
+  for (PetscInt i = 0; i < n; i++) w->key[i] = 4 * (64 * (PetscInt64)w->id[i] + (i < w->nown ? CsphImageCode(0, 0) : sim->halo.scode[i - w->nown]));
   for (int k = 0; k < 2; k++) {
     for (int s = 0; s < 2; s++) {
       if (!CsphDomainMirror(&sim->domain, k, s)) continue;

@@ -29,13 +29,24 @@ PetscErrorCode CsphDerive(CsphSim *sim, PetscInt n)
   PetscCall(PetscLogEventBegin(sim->ev_derive, 0, 0, 0, 0));
   for (PetscInt i = 0; i < n; i++) {
     const PetscReal *s = &w->st[i * CSPH_NSTATE];
+    const PetscReal  k = 0.5 * (s[CSPH_UX] * s[CSPH_UX] + s[CSPH_UY] * s[CSPH_UY]);
     rho[i]             = w->rho0[i] * PetscExpReal(-s[CSPH_EPS]);
-    w->e[i]            = s[CSPH_E] - 0.5 * (s[CSPH_UX] * s[CSPH_UX] + s[CSPH_UY] * s[CSPH_UY]);
+    w->e[i]            = s[CSPH_E] - k;
+    /* E - |U|^2/2 carries a round-off of order eps |U|^2: a cold gas (e = 0) must not fail on it */
+    if (w->e[i] < 0 && w->e[i] > -64 * PETSC_MACHINE_EPSILON * k) w->e[i] = 0;
   }
   GroupByMaterial(w, n, sim->scene.nmat);
   for (PetscInt m = 0; m < sim->scene.nmat; m++) {
     const CsphMaterial *mat = &sim->scene.mat[m];
     mat->eos->eval(mat, w->matstart[m + 1] - w->matstart[m], w->matidx + w->matstart[m], rho, w->e, w->P, w->c);
+  }
+  /* admissibility of owned particles: finite, rho > 0, c^2 >= 0 (the EOS flags c = -1), r > 0 */
+  sim->fail.local = PETSC_FALSE;
+  for (PetscInt i = 0; i < w->nown && i < n; i++) {
+    const PetscReal *s  = &w->st[i * CSPH_NSTATE];
+    PetscBool        ok = (PetscBool)(rho[i] > 0 && w->c[i] >= 0 && (!axi || s[CSPH_X] > 0));
+    for (int c = 0; c < CSPH_NSTATE; c++) ok = (PetscBool)(ok && !PetscIsInfOrNanReal(s[c]));
+    if (!ok && (!sim->fail.local || w->id[i] < w->id[sim->fail.lid])) { sim->fail.local = PETSC_TRUE; sim->fail.lid = i; }
   }
   for (PetscInt i = 0; i < n; i++) {
     const PetscReal *s = &w->st[i * CSPH_NSTATE];
@@ -86,6 +97,8 @@ PetscErrorCode CsphRHSLocal(CsphSim *sim, const PetscReal *X, PetscReal *F)
   PetscCall(PetscArraycpy(w->st, X, (size_t)n * CSPH_NSTATE));
   PetscCall(CsphHaloState(sim, X));
   PetscCall(CsphDerive(sim, n + w->nhalo));
+  PetscCall(CsphFailureCheck(sim, sim->t_stage, NULL));
+  if (sim->fail.set) PetscFunctionReturn(CSPH_ERR_FAIL); /* collective: every rank returns here */
   /* the same cell size on every rank (see CsphCellListBuild) */
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &w->hmax, 1, MPIU_REAL, MPIU_MAX, sim->comm));
   PetscCall(CsphAddMirrors(sim));
@@ -115,7 +128,8 @@ PetscErrorCode CsphRHS(TS ts, PetscReal t, Vec X, Vec F, void *ctx)
   PetscScalar       *f;
 
   PetscFunctionBegin;
-  (void)ts; (void)t;
+  (void)ts;
+  sim->t_stage = t;
   PetscCall(VecGetArrayRead(X, &x));
   PetscCall(VecGetArrayWrite(F, &f));
   PetscCall(CsphRHSLocal(sim, x, f));
@@ -131,15 +145,68 @@ PetscErrorCode CsphComputeDt(CsphSim *sim, const PetscReal *X, PetscReal *dt)
   PetscReal lo = PETSC_MAX_REAL;
 
   PetscFunctionBegin;
+  PetscInt  at = -1;
   PetscCall(PetscArraycpy(w->st, X, (size_t)w->nown * CSPH_NSTATE));
   PetscCall(CsphDerive(sim, w->nown));
+  PetscCall(CsphFailureCheck(sim, sim->loop.t, NULL));
+  if (sim->fail.set) PetscFunctionReturn(CSPH_ERR_FAIL);
   for (PetscInt i = 0; i < w->nown; i++) {
     const CsphPart *p = &w->pu[i];
     PetscReal       s = w->c[i] + PetscSqrtReal(p->u[0] * p->u[0] + p->u[1] * p->u[1]);
-    if (s > 0) lo = PetscMin(lo, p->h / s);
+    if (s > 0 && p->h / s < lo) { lo = p->h / s; at = i; }
+    /* a particle moving toward a wall or the axis meets its mirror ghost at twice its speed:
+       the step must resolve that approach, dt <= C d/|U_n| (d the distance to the wall) */
+    for (int k = 0; k < 2; k++)
+      for (int sd = 0; sd < 2; sd++) {
+        if (!CsphDomainMirror(&sim->domain, k, sd)) continue;
+        const PetscReal dist = sd ? sim->domain.hi[k] - p->x[k] : p->x[k] - sim->domain.lo[k];
+        const PetscReal un   = sd ? p->u[k] : -p->u[k];
+        if (un > 0 && dist > 0 && dist / un < lo) { lo = dist / un; at = i; }
+      }
   }
-  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &lo, 1, MPIU_REAL, MPIU_MIN, sim->comm));
-  *dt = sim->cfl * lo;
+  {
+    PetscReal in = lo, glo;
+    PetscCall(MPIU_Allreduce(&in, &glo, 1, MPIU_REAL, MPIU_MIN, sim->comm));
+    *dt = sim->cfl * glo;
+    if (*dt < sim->dt_min) {
+      /* the particle that limits the step names the failure */
+      sim->fail.local = (PetscBool)(at >= 0 && in == glo);
+      sim->fail.lid   = at;
+      PetscCall(CsphFailureCheck(sim, sim->loop.t, "time step below -csph_dt_min"));
+      PetscFunctionReturn(CSPH_ERR_FAIL);
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+/* Collective: if any rank flagged a particle, fill sim->fail with the lowest-id one. */
+PetscErrorCode CsphFailureCheck(CsphSim *sim, PetscReal t, const char *what)
+{
+  CsphFailure *f = &sim->fail;
+  PetscInt     id = f->local ? sim->w.id[f->lid] : PETSC_MAX_INT, gid;
+  PetscReal    buf[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+
+  PetscFunctionBegin;
+  PetscCall(MPIU_Allreduce(&id, &gid, 1, MPIU_INT, MPI_MIN, sim->comm));
+  if (gid == PETSC_MAX_INT) PetscFunctionReturn(0);
+  if (f->local && id == gid) {
+    const PetscInt   i = f->lid;
+    const PetscReal *s = &sim->w.st[i * CSPH_NSTATE];
+    buf[0] = s[CSPH_X]; buf[1] = s[CSPH_Y]; buf[2] = s[CSPH_UX]; buf[3] = s[CSPH_UY];
+    buf[4] = sim->w.rho[i]; buf[5] = sim->w.e[i]; buf[6] = sim->w.P[i];
+    buf[7] = !(buf[4] > 0) ? 1 : (sim->w.c[i] < 0 ? 2 : (PetscIsInfOrNanReal(s[CSPH_X] + s[CSPH_Y] + s[CSPH_UX] + s[CSPH_UY] + s[CSPH_EPS] + s[CSPH_E]) ? 3 : 4));
+  }
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, buf, 8, MPIU_REAL, MPIU_SUM, sim->comm));
+  f->set = PETSC_TRUE;
+  f->id  = gid;
+  f->t   = t;
+  f->x[0] = buf[0]; f->x[1] = buf[1]; f->u[0] = buf[2]; f->u[1] = buf[3];
+  f->rho = buf[4]; f->e = buf[5]; f->P = buf[6];
+  if (what) PetscCall(PetscStrncpy(f->what, what, sizeof(f->what)));
+  else {
+    static const char *why[] = {"", "non-positive density", "negative squared sound speed (internal energy too low)", "non-finite state", "particle on or across the axis"};
+    PetscCall(PetscStrncpy(f->what, why[(int)buf[7]], sizeof(f->what)));
+  }
   PetscFunctionReturn(0);
 }
 

@@ -7,6 +7,7 @@
    everything else goes to PETSc's traceback handler. */
 static PetscErrorCode CsphErrorHandler(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
 {
+  if (n == CSPH_ERR_FAIL) return n; /* reported by the time loop, once */
   if (n == CSPH_ERR_INPUT) {
     PetscMPIInt rank = 0;
     if (p == PETSC_ERROR_INITIAL) {
@@ -84,8 +85,11 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   PetscCall(PetscOptionsString("-csph_scheme", "Contact scheme: harmonic, arithmetic, geometric, parshikov2000", "", scheme, scheme, sizeof(scheme), NULL));
   PetscCall(CsphSchemeFromName(scheme, &sim->scheme));
   sim->pair = sim->geom == CSPH_GEOM_PLANAR ? CsphSchemePlanar : sim->scheme;
-  PetscCall(PetscOptionsString("-csph_riemann", "Contact solver: acoustic", "", riemann, riemann, sizeof(riemann), NULL));
+  PetscCall(PetscOptionsString("-csph_riemann", "Contact solver: acoustic, shock (impedance rho (c + s |dU|) in compression)", "", riemann, riemann, sizeof(riemann), NULL));
   PetscCall(CsphRiemannFromName(riemann, &sim->riemann));
+  sim->shock_s = 1.0;
+  PetscCall(PetscOptionsReal("-csph_shock_s", "Slope s of the shock impedance (-csph_riemann shock)", "", sim->shock_s, &sim->shock_s, NULL));
+  CsphRequire(sim, sim->shock_s >= 0, "-csph_shock_s: must be >= 0, got %g", (double)sim->shock_s);
   PetscCall(PetscOptionsString("-csph_kernel", "Smoothing kernel: cubic, wendland2", "", kernel, kernel, sizeof(kernel), NULL));
   PetscCall(CsphKernelFromName(kernel, &sim->kernel));
   sim->eta = 1.2;
@@ -105,14 +109,15 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   sim->axis_blend = 1.0;
   PetscCall(PetscOptionsReal("-csph_axis_blend", "Width of the blend from parshikov2000 to the conservative scheme (units of h)", "", sim->axis_blend, &sim->axis_blend, NULL));
   CsphRequire(sim, !(!(sim->axis_blend > 0)), "-csph_axis_blend: must be positive, got %g", (double)sim->axis_blend);
-  sim->reconstruction = CSPH_RECON_NONE;
+  /* defaults: MUSCL + correction, the most accurate per unit run time (docs/results.md) */
+  sim->reconstruction = CSPH_RECON_MUSCL;
   PetscCall(CsphChoice(sim->comm, "-csph_reconstruction", "Contact states: particle values (first order) or MUSCL at the pair midpoint", CsphReconstructionNames, &sim->reconstruction, NULL));
   {
     PetscInt lim = 1;
     PetscCall(CsphChoice(sim->comm, "-csph_limiter", "MUSCL slope limiter", CsphLimiterNames, &lim, NULL));
     PetscCall(CsphLimiterFromName(CsphLimiterNames[lim], &sim->limiter));
   }
-  sim->correction = CSPH_CORR_NONE;
+  sim->correction = CSPH_CORR_KGC;
   PetscCall(CsphChoice(sim->comm, "-csph_correction", "Kernel-gradient correction of the contact scheme (eqs. 15-17)", CsphCorrectionNames, &sim->correction, NULL));
   sim->kgc_eig_min = 0.25;
   PetscCall(PetscOptionsReal("-csph_kgc_eig_min", "Smallest eigenvalue of the correction matrix L before inversion (free-surface guard)", "", sim->kgc_eig_min, &sim->kgc_eig_min, NULL));
@@ -159,6 +164,7 @@ PetscErrorCode CsphSimDestroy(CsphSim **sim)
   PetscCall(CsphHaloDestroy(&s->halo));
   PetscCall(CsphWorkDestroy(&s->w));
   PetscCall(PetscFree(s->snap_times));
+  PetscCall(PetscFree(s->good));
   PetscCall(PetscFree(s));
   *sim = NULL;
   PetscFunctionReturn(0);

@@ -4,6 +4,7 @@
    the step of fixed-step methods and the upper step limit of adaptive ones (TSAdaptSetStepLimits). */
 #include <csph/sim.h>
 #include <petscdmshell.h>
+#include <petsc/private/tsimpl.h> /* ts->reason after a failed step */
 
 /* The TS and its options (-ts_*); the state vector comes per step. */
 PetscErrorCode CsphTSCreate(CsphSim *sim)
@@ -77,6 +78,32 @@ static PetscErrorCode CheckFinite(CsphSim *sim, const PetscReal *X, PetscReal t,
   PetscFunctionReturn(0);
 }
 
+/* A failed run: one message naming the particle, a final snapshot of the state that failed
+   (for ParaView), a checkpoint of the last good state, run.json marked failed; collective. */
+static PetscErrorCode Failure(CsphSim *sim, const CsphLoop *good)
+{
+  const CsphFailure *f = &sim->fail;
+  PetscReal         *st;
+  PetscInt           n;
+
+  PetscFunctionBegin;
+  if (sim->rank == 0)
+    fprintf(stderr, "csph: run failed at t = %.9g (step %" PetscInt_FMT "): %s: particle id %" PetscInt_FMT " at (%.6g, %.6g), rho = %.6g, e = %.6g, P = %.6g, U = (%.6g, %.6g); final snapshot %s/snap_%04" PetscInt_FMT ".h5, last good state in %s/checkpoint.h5 (t = %.9g)\n",
+            (double)f->t, good->step + 1, f->what, f->id, (double)f->x[0], (double)f->x[1], (double)f->rho, (double)f->e, (double)f->P, (double)f->u[0], (double)f->u[1], sim->outdir, sim->snap, sim->outdir, (double)good->t);
+  PetscCall(DMSwarmGetLocalSize(sim->sw, &n));
+  PetscCall(DMSwarmGetField(sim->sw, CSPH_FIELD_STATE, NULL, NULL, (void **)&st));
+  PetscCall(PetscArraycpy(st, sim->w.st, (size_t)n * CSPH_NSTATE));
+  PetscCall(DMSwarmRestoreField(sim->sw, CSPH_FIELD_STATE, NULL, NULL, (void **)&st));
+  PetscCall(CsphOutputSnapshot(sim, f->t, good->step + 1));
+  PetscCall(DMSwarmGetField(sim->sw, CSPH_FIELD_STATE, NULL, NULL, (void **)&st));
+  PetscCall(PetscArraycpy(st, sim->good, (size_t)n * CSPH_NSTATE));
+  PetscCall(DMSwarmRestoreField(sim->sw, CSPH_FIELD_STATE, NULL, NULL, (void **)&st));
+  sim->loop = *good;
+  PetscCall(CsphCheckpointWrite(sim, "checkpoint.h5"));
+  PetscCall(CsphOutputFinish(sim, good->t));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode CsphSimRun(CsphSim *sim)
 {
   CsphLoop      *L = &sim->loop;
@@ -99,13 +126,29 @@ PetscErrorCode CsphSimRun(CsphSim *sim)
     const PetscScalar *x;
     PetscReal          dt, t0 = L->t;
 
+    const CsphLoop     good = *L;
+    PetscErrorCode     ierr;
+    PetscInt           n;
+
+    PetscCall(DMSwarmGetLocalSize(sim->sw, &n));
+    if (n * CSPH_NSTATE > sim->good_cap) {
+      PetscCall(PetscFree(sim->good));
+      sim->good_cap = (n + n / 8 + 64) * CSPH_NSTATE;
+      PetscCall(PetscMalloc1(sim->good_cap, &sim->good));
+    }
     PetscCall(DMSwarmCreateGlobalVectorFromField(sim->sw, CSPH_FIELD_STATE, &sim->X));
     PetscCall(VecGetArrayRead(sim->X, &x));
-    PetscCall(CsphComputeDt(sim, x, &sim->dt_cfl));
+    PetscCall(PetscArraycpy(sim->good, x, (size_t)n * CSPH_NSTATE));
+    ierr = CsphComputeDt(sim, x, &sim->dt_cfl);
     PetscCall(VecRestoreArrayRead(sim->X, &x));
+    if (ierr == CSPH_ERR_FAIL) {
+      PetscCall(DMSwarmDestroyGlobalVectorFromField(sim->sw, CSPH_FIELD_STATE, &sim->X));
+      PetscCall(Failure(sim, &good));
+      PetscFunctionReturn(CSPH_ERR_FAIL);
+    }
+    PetscCall(ierr);
     dt = (fixed || L->dt_next <= 0) ? sim->dt_cfl : PetscMin(L->dt_next, sim->dt_cfl);
     if (!fixed) PetscCall(TSAdaptSetStepLimits(adapt, sim->dt_min, sim->dt_cfl));
-    if (dt < sim->dt_min) SETERRQ(sim->comm, PETSC_ERR_NOT_CONVERGED, "time step %g below -csph_dt_min %g at t = %g, step %" PetscInt_FMT, (double)dt, (double)sim->dt_min, (double)L->t, L->step);
     {
       /* a fresh DMShell per step: work vectors that TS and TSAdapt take from the DM then have
          the size of the migrated swarm */
@@ -122,7 +165,21 @@ PetscErrorCode CsphSimRun(CsphSim *sim)
     PetscCall(TSSetStepNumber(sim->ts, L->step));
     PetscCall(TSSetMaxSteps(sim->ts, L->step + 1));
     PetscCall(TSRestartStep(sim->ts));
-    PetscCall(TSSolve(sim->ts, sim->X));
+    ierr = TSSolve(sim->ts, sim->X);
+    if (ierr == CSPH_ERR_FAIL || (ierr == 0 && sim->ts->reason < 0)) {
+      if (!sim->fail.set) { /* TS gave up (e.g. an adaptive step collapsed) */
+        sim->fail.local = PETSC_FALSE;
+        PetscCall(CsphFailureCheck(sim, L->t, "TS step failed"));
+        sim->fail.set = PETSC_TRUE;
+        sim->fail.t   = L->t;
+        PetscCall(PetscStrncpy(sim->fail.what, "the TS step failed", sizeof(sim->fail.what)));
+      }
+      PetscCall(TSReset(sim->ts));
+      PetscCall(DMSwarmDestroyGlobalVectorFromField(sim->sw, CSPH_FIELD_STATE, &sim->X));
+      PetscCall(Failure(sim, &good));
+      PetscFunctionReturn(CSPH_ERR_FAIL);
+    }
+    PetscCall(ierr);
     PetscCall(TSGetTime(sim->ts, &L->t));
     PetscCall(TSGetStepNumber(sim->ts, &L->step));
     PetscCall(TSGetTimeStep(sim->ts, &L->dt_next));

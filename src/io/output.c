@@ -246,13 +246,15 @@ PetscErrorCode CsphOutputFinish(CsphSim *sim, PetscReal t)
   }
   if (sim->rank) PetscFunctionReturn(0);
   if (sim->diag) { fclose(sim->diag); sim->diag = NULL; }
+  (void)0;
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/run.json", sim->outdir));
   PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
   {
     FILE           *f  = fopen(tmp, "w");
     const CsphTotals *a = &sim->tot0, *b = &sim->tot_last;
     PetscCheck(f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write %s", tmp);
-    fprintf(f, "{\n  \"case\": \"%s\",\n  \"geometry\": \"%s\",\n  \"scheme\": \"%s\",\n  \"kernel\": \"%s\",\n  \"particles\": %d,\n  \"ranks\": %d,\n  \"steps\": %d,\n", sim->name, CsphGeometryNames[sim->geom], sim->scheme.name, sim->kernel.name, (int)sim->nglobal, (int)sim->size, (int)sim->steps);
+    fprintf(f, "{\n  \"status\": \"%s%s\",\n", sim->fail.set ? "failed: " : "finished", sim->fail.set ? sim->fail.what : "");
+    fprintf(f, "  \"case\": \"%s\",\n  \"geometry\": \"%s\",\n  \"scheme\": \"%s\",\n  \"kernel\": \"%s\",\n  \"particles\": %d,\n  \"ranks\": %d,\n  \"steps\": %d,\n", sim->name, CsphGeometryNames[sim->geom], sim->scheme.name, sim->kernel.name, (int)sim->nglobal, (int)sim->size, (int)sim->steps);
     fprintf(f, "  \"t_end\": %.17g,\n  \"wall_seconds\": %.6f,\n  \"snapshots\": %d,\n  \"energy_drift\": %.6e,\n  \"reference\": \"%s\",\n  \"xdmf\": \"%s.xmf\",\n", (double)t, (double)sim->wall, (int)sim->snap, (double)(a->energy != 0 ? (b->energy - a->energy) / PetscAbsReal(a->energy) : 0), sim->reference, sim->name);
     fprintf(f, "  \"balance\": \"%s\",\n  \"imbalance_initial\": %.4f,\n  \"imbalance_final\": %.4f,\n  \"imbalance_max\": %.4f,\n  \"repartitions\": %d,\n", CsphBalanceNames[sim->halo.balance], (double)sim->halo.imbalance0, (double)sim->halo.imbalance, (double)sim->halo.imbalance_max, (int)sim->halo.repartitions);
     fprintf(f, "  \"particle_steps_per_second_per_core\": %.6e,\n  \"peak_rss_bytes\": %.0f,\n  \"bytes_per_particle\": %.1f\n}\n", sim->wall > 0 ? (double)sim->nglobal * sim->steps / (sim->wall * sim->size) : 0.0, mem[1], mem[0] / (double)sim->nglobal);

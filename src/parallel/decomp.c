@@ -55,8 +55,9 @@ static PetscErrorCode CoarseGrid(CsphSim *sim, const PetscReal b[5], PetscBool *
 
   PetscFunctionBegin;
   h->reach = HaloReach(sim, b[4]);
+  h->hmax  = b[4];
   for (int d = 0; d < 2 && ok; d++) {
-    if (h->size[d] < h->reach) ok = PETSC_FALSE;
+    if (h->size[d] < h->reach && !(CsphDomainPeriodic(&sim->domain, d) && h->nc[d] == 1)) ok = PETSC_FALSE;
     if (!CsphDomainPeriodic(&sim->domain, d) && (-b[2 * d] < h->lo[d] || b[2 * d + 1] >= h->lo[d] + h->nc[d] * h->size[d])) ok = PETSC_FALSE;
   }
   *rebuilt = !ok;
@@ -67,8 +68,11 @@ static PetscErrorCode CoarseGrid(CsphSim *sim, const PetscReal b[5], PetscBool *
       PetscReal L = sim->domain.hi[d] - sim->domain.lo[d];
       h->lo[d]    = sim->domain.lo[d];
       h->nc[d]    = (PetscInt)(L / size);
-      if (h->nc[d] < 1 && L >= h->reach) h->nc[d] = 1;
-      if (h->nc[d] < 1) CsphInputError(sim->comm, "periodic length %g in direction %d is shorter than the halo reach %g (about 3 kernel supports): widen -csph_domain", (double)L, d, (double)h->reach);
+      /* one cell across the period still works (images at +-L) while L covers the kernel
+         support with the margin for h growth: every pair is then seen, through at most one image */
+      /* a period thinner than a cell is one cell; the halo then sends as many images (+-L,
+         +-2L, ...) as the kernel support with the margin for h growth needs */
+      if (h->nc[d] < 1) h->nc[d] = 1;
       h->size[d] = L / h->nc[d];
     } else {
       h->size[d] = size;
@@ -338,18 +342,24 @@ PetscErrorCode CsphHaloBuild(CsphSim *sim)
   PetscCall(DMSwarmGetField(sim->sw, CSPH_FIELD_STATE, NULL, NULL, (void **)&st));
   cap = 64 + n;
   PetscCall(PetscMalloc1(cap, &send));
+  /* neighbour cells: +-1, or +-k images across a period of one cell thinner than the reach */
+  PetscInt kmax[2] = {1, 1};
+  for (int d = 0; d < 2; d++)
+    if (CsphDomainPeriodic(&sim->domain, d) && h->nc[d] == 1) kmax[d] = PetscMax(1, (PetscInt)PetscCeilReal(h->reach / h->size[d]));
+  HaloSend *mine;
+  PetscCall(PetscMalloc1((2 * kmax[0] + 1) * (2 * kmax[1] + 1), &mine));
   for (PetscInt i = 0; i < n; i++) {
     const PetscInt ix = CoarseIndex(h, 0, st[i * CSPH_NSTATE + CSPH_X]), iy = CoarseIndex(h, 1, st[i * CSPH_NSTATE + CSPH_Y]);
-    HaloSend       mine[9];
     PetscInt       nm = 0;
-    for (PetscInt dy = -1; dy <= 1; dy++) {
-      for (PetscInt dx = -1; dx <= 1; dx++) {
+    for (PetscInt dy = -kmax[1]; dy <= kmax[1]; dy++) {
+      for (PetscInt dx = -kmax[0]; dx <= kmax[0]; dx++) {
         PetscInt j[2] = {ix + dx, iy + dy}, sh[2] = {0, 0}, ok = 1;
         for (int d = 0; d < 2; d++) {
           if (j[d] >= 0 && j[d] < h->nc[d]) continue;
           if (!CsphDomainPeriodic(&sim->domain, d)) { ok = 0; break; }
-          sh[d] = j[d] < 0 ? 1 : -1; /* receiver adds sh * L */
-          j[d]  = (j[d] + h->nc[d]) % h->nc[d];
+          const PetscInt q = (PetscInt)PetscFloorReal((PetscReal)j[d] / h->nc[d]);
+          sh[d] = -q; /* receiver adds sh * L */
+          j[d] -= q * h->nc[d];
         }
         if (!ok) continue;
         PetscInt dest = h->owner[j[1] * h->nc[0] + j[0]], dup = 0;
@@ -370,6 +380,7 @@ PetscErrorCode CsphHaloBuild(CsphSim *sim)
     }
     for (PetscInt k = 0; k < nm; k++) send[nsend++] = mine[k];
   }
+  PetscCall(PetscFree(mine));
   PetscCall(DMSwarmRestoreField(sim->sw, CSPH_FIELD_STATE, NULL, NULL, (void **)&st));
   qsort(send, nsend, sizeof(HaloSend), CmpSend);
 
@@ -387,8 +398,10 @@ PetscErrorCode CsphHaloBuild(CsphSim *sim)
 
   PetscCall(PetscSFDestroy(&h->sf));
   PetscCall(PetscFree(h->shift));
+  PetscCall(PetscFree(h->scode));
   PetscCall(PetscMalloc1(nrecv + 1, &remote));
   PetscCall(PetscMalloc1(2 * nrecv + 2, &h->shift));
+  PetscCall(PetscMalloc1(nrecv + 1, &h->scode));
   for (PetscMPIInt p = 0, k = 0; p < P; p++) {
     for (PetscInt q = 0; q < rcount[p] / 3; q++, k++) {
       const PetscInt *t = &rbuf[rdispl[p] + 3 * q];
@@ -396,6 +409,7 @@ PetscErrorCode CsphHaloBuild(CsphSim *sim)
       remote[k].index   = t[0];
       h->shift[2 * k]     = t[1] * (sim->domain.hi[0] - sim->domain.lo[0]);
       h->shift[2 * k + 1] = t[2] * (sim->domain.hi[1] - sim->domain.lo[1]);
+      h->scode[k]         = CsphImageCode(t[1], t[2]);
     }
   }
   PetscCall(PetscSFCreate(sim->comm, &h->sf));
@@ -475,6 +489,7 @@ PetscErrorCode CsphHaloDestroy(CsphHalo *h)
   PetscFunctionBegin;
   PetscCall(PetscSFDestroy(&h->sf));
   PetscCall(PetscFree(h->shift));
+  PetscCall(PetscFree(h->scode));
   PetscCall(PetscFree(h->owner));
   if (h->state_type != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&h->state_type));
   if (h->grad_type != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&h->grad_type));

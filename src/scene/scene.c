@@ -153,6 +153,10 @@ PetscErrorCode CsphSceneSetFromOptions(CsphSim *sim)
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_velocity", k));
     PetscCall(PetscOptionsRealArray(opt, "Velocity ux,uy (Ur,Uz)", "", b->vel, &nv, &set));
     CsphRequire(sim, !(set && nv != 2), "%s: expected 2 components", opt);
+    b->wave[0] = b->wave[1] = 0; nv = 2;
+    PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_wave", k));
+    PetscCall(PetscOptionsRealArray(opt, "Right-going acoustic wave along x: relative amplitude, wavelength", "", b->wave, &nv, &set));
+    CsphRequire(sim, !set || (nv == 2 && b->wave[1] > 0 && PetscAbsReal(b->wave[0]) < 1), "%s: expected amplitude (|A| < 1), wavelength (> 0)", opt);
     b->dx = sc->dx;
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_dx", k));
     PetscCall(PetscOptionsReal(opt, "Particle spacing of this body", "", b->dx, &b->dx, NULL));
@@ -228,11 +232,21 @@ PetscErrorCode CsphSceneGenerate(CsphSim *sim)
         PetscReal *s   = &st[k * CSPH_NSTATE];
         s[CSPH_X]      = x;
         s[CSPH_Y]      = y;
-        s[CSPH_UX]     = body->vel[0];
+        PetscReal  rho = body->rho, e = body->e, ux = body->vel[0];
+        if (body->wave[1] > 0) {
+          /* linear acoustic wave: drho = A rho sin, du = A c sin, dP = c^2 drho */
+          const CsphMaterial *m = &sc->mat[body->material];
+          PetscReal           P, c, sn = body->wave[0] * PetscSinReal(2 * PETSC_PI * x / body->wave[1]);
+          CsphMaterialEval(m, body->rho, body->e, &P, &c);
+          rho = body->rho * (1 + sn);
+          ux += c * sn;
+          e = m->eos->energy(m, rho, P + c * c * body->rho * sn);
+        }
+        s[CSPH_UX]     = ux;
         s[CSPH_UY]     = body->vel[1];
-        s[CSPH_EPS]    = 0.0;
-        s[CSPH_E]      = body->e + 0.5 * (body->vel[0] * body->vel[0] + body->vel[1] * body->vel[1]);
-        mass[k]        = body->rho * A * (axi ? 2.0 * PETSC_PI * x : 1.0);
+        s[CSPH_EPS]    = -PetscLogReal(rho / body->rho);
+        s[CSPH_E]      = e + 0.5 * (ux * ux + body->vel[1] * body->vel[1]);
+        mass[k]        = rho * A * (axi ? 2.0 * PETSC_PI * x : 1.0);
         rho0[k]        = body->rho;
         mat[k]         = body->material;
         id[k]          = gid;

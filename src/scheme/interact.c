@@ -19,6 +19,7 @@ typedef struct {
   CsphPairFactorFn K;
   CsphRiemannFn    rs;
   CsphLimiterFn    lim;
+  PetscReal        shock_s; /* 0: acoustic impedance */
 } ForceCtx;
 
 static inline PetscReal GradW(const ForceCtx *ctx, PetscReal d, PetscReal hab)
@@ -49,6 +50,7 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, PetscReal dx, PetscRea
 
   l.P = a->P; l.Z = a->Z; l.U = -(a->u[0] * ex + a->u[1] * ey);
   r.P = b->P; r.Z = b->Z; r.U = -(b->u[0] * ex + b->u[1] * ey);
+  if (ctx->shock_s > 0) CsphShockImpedance(&l, &r, a->rho, b->rho, ctx->shock_s);
   if (ctx->rs) ctx->rs(&l, &r, &Ps, &Us);
   else CsphRiemannAcoustic(&l, &r, &Ps, &Us);
   PairFactors(ctx, a, b, gw, &ca, &cb);
@@ -91,9 +93,10 @@ static inline void PairGeneral(PetscInt i, PetscInt j, PetscReal dx, PetscReal d
     n[0] = -(L0 * ex + L1 * ey);
     n[1] = -(L1 * ex + L2 * ey);
   }
-  const PetscReal  Zl = ql[CSPH_Q_RHO] * a->Z / a->rho, Zr = qr[CSPH_Q_RHO] * b->Z / b->rho;
+  PetscReal        Zl = ql[CSPH_Q_RHO] * a->Z / a->rho, Zr = qr[CSPH_Q_RHO] * b->Z / b->rho;
   CsphContactState l = {ql[CSPH_Q_P], ql[CSPH_Q_UX] * n[0] + ql[CSPH_Q_UY] * n[1], Zl};
   CsphContactState r = {qr[CSPH_Q_P], qr[CSPH_Q_UX] * n[0] + qr[CSPH_Q_UY] * n[1], Zr};
+  if (ctx->shock_s > 0) CsphShockImpedance(&l, &r, ql[CSPH_Q_RHO], qr[CSPH_Q_RHO], ctx->shock_s);
   if (ctx->rs) ctx->rs(&l, &r, &Ps, &Us);
   else CsphRiemannAcoustic(&l, &r, &Ps, &Us);
   PairFactors(ctx, a, b, gw, &ca, &cb);
@@ -105,7 +108,9 @@ static inline void PairGeneral(PetscInt i, PetscInt j, PetscReal dx, PetscReal d
   fb->dE -= tb * Us;
   if (kgc) {
     /* strain (eq. 15): each side projects with its own L^-1 */
-    const PetscReal *La = ctx->gs[i].Li, *Lb = ctx->gs[j].Li, iz = 1.0 / (Zl + Zr);
+    const PetscReal *La = ctx->gs[i].Li, *Lb = ctx->gs[j].Li;
+    Zl = l.Z; Zr = r.Z; /* the impedances the contact solution used */
+    const PetscReal iz = Zl + Zr > 0 ? 1.0 / (Zl + Zr) : 0.0;
     const PetscReal  na[2] = {-(La[0] * ex + La[1] * ey), -(La[1] * ex + La[2] * ey)};
     const PetscReal  nb[2] = {Lb[0] * ex + Lb[1] * ey, Lb[1] * ex + Lb[2] * ey};
     const PetscReal  ula = ql[CSPH_Q_UX] * na[0] + ql[CSPH_Q_UY] * na[1], ura = qr[CSPH_Q_UX] * na[0] + qr[CSPH_Q_UY] * na[1];
@@ -146,8 +151,9 @@ PetscErrorCode CsphPairLoop(CsphSim *sim)
   PetscCall(PetscArrayzero(w->acc, w->nall));
   ctx.ps = w->ps; ctx.gs = w->gs; ctx.acc = w->acc; ctx.kt = sim->kernel.type; ctx.sigma = sim->kernel.sigma;
   ctx.K = sim->pair.K; ctx.lim = sim->limiter.f;
+  ctx.shock_s = sim->riemann.shock ? sim->shock_s : 0.0;
   /* the acoustic solver is inlined; other registered solvers go through their pointer */
-  ctx.rs = !strcmp(sim->riemann.name, "acoustic") ? NULL : sim->riemann.solve;
+  ctx.rs = (!strcmp(sim->riemann.name, "acoustic") || !strcmp(sim->riemann.name, "shock")) ? NULL : sim->riemann.solve;
   if (sim->reconstruction == CSPH_RECON_MUSCL && sim->correction == CSPH_CORR_KGC) CsphCellWalk(&w->cl, w->ps, w->nown, PairMusclKgc, &ctx);
   else if (sim->reconstruction == CSPH_RECON_MUSCL) CsphCellWalk(&w->cl, w->ps, w->nown, PairMuscl, &ctx);
   else if (sim->correction == CSPH_CORR_KGC) CsphCellWalk(&w->cl, w->ps, w->nown, PairKgc, &ctx);

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Provokes a failure (CFL = 5 on Sod, 2 ranks) and checks the failure handling: exit code 3, one
+# "csph: run failed" line naming the particle (id, position, state), time and step; run.json
+# marked failed; the snapshots written before the failure intact (t = 0 readable) plus a final
+# snapshot in the XDMF series; a checkpoint of the last good state that restarts (CFL 0.3).
+set -u
+exe=$1; case=$2; out=$3
+rm -rf "$out"
+err=$(mpiexec -n 2 "$exe" -options_file "$case" -csph_cfl 5 -csph_output "$out" -csph_progress 0 -csph_reconstruction none -csph_correction none 2>&1 >/dev/null); rc=$?
+fail=0
+echo "$err"
+[ $rc -eq 3 ] || { echo "FAIL: exit code $rc, expected 3"; fail=1; }
+[ "$(printf '%s\n' "$err" | grep -c .)" -eq 1 ] || { echo "FAIL: expected one line on stderr"; fail=1; }
+for want in "csph: run failed at t = " "(step " "particle id " "rho = " "e = " "U = (" "checkpoint.h5"; do
+  printf '%s' "$err" | grep -qF -- "$want" || { echo "FAIL: message lacks '$want'"; fail=1; }
+done
+grep -q '"status": "failed: ' "$out/run.json" || { echo "FAIL: run.json not marked failed"; fail=1; }
+/usr/bin/python3 - "$out" <<'PY' || fail=1
+import sys, glob, h5py, re
+out = sys.argv[1]
+snaps = sorted(glob.glob(f"{out}/snap_*.h5"))
+assert len(snaps) >= 2, f"expected the t=0 snapshot and a final one, got {snaps}"
+with h5py.File(snaps[0]) as f:
+    assert f.attrs["time"] == 0.0 and (f["density"][:] > 0).all(), "t = 0 snapshot damaged"
+xmf = open(glob.glob(f"{out}/*.xmf")[0]).read()
+assert len(re.findall("<Time Value", xmf)) == len(snaps), "XDMF does not list every snapshot"
+with h5py.File(f"{out}/checkpoint.h5") as f:
+    assert f["state"].shape[1] == 6
+print(f"failure output ok: {len(snaps)} snapshots, checkpoint at t = {h5py.File(out + '/checkpoint.h5').attrs['time']}")
+PY
+mpiexec -n 2 "$exe" -options_file "$case" -csph_restart "$out/checkpoint.h5" -csph_output "$out" -csph_t_end 0.01 -csph_progress 0 -csph_reconstruction none -csph_correction none > /dev/null || { echo "FAIL: restart from the last good state"; fail=1; }
+exit $fail
