@@ -10,7 +10,7 @@ err=$(mpiexec -n 2 "$exe" -options_file "$case" -csph_cfl 5 -csph_output "$out" 
 fail=0
 echo "$err"
 [ $rc -eq 3 ] || { echo "FAIL: exit code $rc, expected 3"; fail=1; }
-[ "$(printf '%s\n' "$err" | grep -c .)" -eq 1 ] || { echo "FAIL: expected one line on stderr"; fail=1; }
+[ "$(printf "%s\n" "$err" | grep -c "^csph")" -eq 1 ] || { echo "FAIL: expected one csph line on stderr (mpiexec adds its own)"; fail=1; }
 for want in "csph: run failed at t = " "(step " "particle id " "rho = " "e = " "U = (" "checkpoint.h5"; do
   printf '%s' "$err" | grep -qF -- "$want" || { echo "FAIL: message lacks '$want'"; fail=1; }
 done

@@ -24,6 +24,7 @@ typedef struct {
   PetscReal r;    /* |radius| used by the pair factor (1 in planar) */
   PetscReal beta; /* weight of the near-axis scheme */
   PetscInt  src;  /* index in the unsorted particle arrays; < nown for owned particles */
+  PetscInt  mat;  /* material (fills the padding: the record stays 96 bytes) */
 } CsphPart;
 
 /* Per-particle accumulators of the pair loop. */

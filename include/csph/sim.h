@@ -98,7 +98,7 @@ typedef struct CsphSim {
   CsphScheme   pair;     /* used by the pair loop (planar overrides) */
   CsphRiemann  riemann;
   CsphKernel   kernel;
-  PetscReal    eta, cfl, t_end, dt_min;
+  PetscReal    eta, cfl, t_end, dt_min, h_max;
   PetscReal    axis_zone, axis_blend;
   PetscInt     reconstruction, correction; /* CSPH_RECON_*, CSPH_CORR_* */
   CsphLimiter  limiter;

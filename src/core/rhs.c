@@ -61,9 +61,10 @@ PetscErrorCode CsphDerive(CsphSim *sim, PetscInt n)
     p->Z               = rho[i] * w->c[i];
     p->V               = w->mass[i] / (g * rho[i]);
     p->r               = r;
-    p->h               = sim->eta * PetscSqrtReal(p->V / r);
+    p->h               = PetscMin(sim->eta * PetscSqrtReal(p->V / r), sim->h_max);
     p->beta            = axi && sim->scheme.conservative ? CsphAxisWeight(r, p->h, sim->axis_zone, sim->axis_blend) : 0.0;
     p->src             = i;
+    p->mat             = w->mat[i];
     hmax               = PetscMax(hmax, p->h);
   }
   w->hmax = hmax;

@@ -95,6 +95,9 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   sim->eta = 1.2;
   PetscCall(PetscOptionsReal("-csph_eta", "Smoothing length factor: h = eta sqrt(S), S the particle cross-section", "", sim->eta, &sim->eta, NULL));
   CsphRequire(sim, !(!(sim->eta > 0.5 && sim->eta < 4)), "-csph_eta: expected 0.5 < eta < 4, got %g", (double)sim->eta);
+  sim->h_max = PETSC_MAX_REAL;
+  PetscCall(PetscOptionsReal("-csph_h_max", "Largest smoothing length (near-vacuum particles would otherwise reach everything)", "", sim->h_max, &sim->h_max, NULL));
+  CsphRequire(sim, sim->h_max > 0, "-csph_h_max: must be positive, got %g", (double)sim->h_max);
   sim->cfl = 0.3;
   PetscCall(PetscOptionsReal("-csph_cfl", "CFL number: dt = cfl min h/(c + |U|)", "", sim->cfl, &sim->cfl, NULL));
   CsphRequire(sim, !(!(sim->cfl > 0)), "-csph_cfl: must be positive, got %g", (double)sim->cfl);

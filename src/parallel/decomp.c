@@ -38,7 +38,7 @@ static PetscErrorCode Extent(CsphSim *sim, const PetscReal *st, PetscInt n, Pets
     b[1]               = PetscMax(b[1], s[CSPH_X]);
     b[2]               = PetscMax(b[2], -s[CSPH_Y]);
     b[3]               = PetscMax(b[3], s[CSPH_Y]);
-    b[4]               = PetscMax(b[4], sim->eta * PetscSqrtReal(sim->w.mass[i] / (g * rho * r)));
+    b[4]               = PetscMax(b[4], PetscMin(sim->eta * PetscSqrtReal(sim->w.mass[i] / (g * rho * r)), sim->h_max));
   }
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, b, 5, MPIU_REAL, MPIU_MAX, sim->comm));
   PetscFunctionReturn(0);

@@ -73,7 +73,9 @@ static inline void PairGeneral(PetscInt i, PetscInt j, PetscReal dx, PetscReal d
   PetscReal       ql[CSPH_NQ] = {a->rho, a->P, a->u[0], a->u[1]}, qr[CSPH_NQ] = {b->rho, b->P, b->u[0], b->u[1]};
   PetscReal       n[2] = {-ex, -ey}, ca, cb, Ps, Us;
 
-  if (muscl) {
+  /* no reconstruction across a material interface: the two sides' states belong to different
+     equations of state (multi-material Godunov practice); such pairs stay first order */
+  if (muscl && a->mat == b->mat) {
     /* limited states at the pair midpoint: q_l = q_a + lim(grad q_a . (x_b - x_a), q_b - q_a)/2 */
     const CsphGrad *ga = &ctx->gs[i], *gb = &ctx->gs[j];
     PetscReal       l2[CSPH_NQ], r2s[CSPH_NQ];
