@@ -17,7 +17,7 @@ static PetscErrorCode Main(void)
   }
   PetscCall(CsphSimSetUp(sim));
   PetscCall(CsphOutputPrepare(sim));
-  PetscCall(PetscPrintf(sim->comm, "csph: case %s, %s, scheme %s, %" PetscInt_FMT " particles on %d ranks (load imbalance %.3f, %s), output in %s\n", sim->name, CsphGeometryNames[sim->geom], sim->scheme.name, sim->nglobal, (int)sim->size, (double)sim->halo.imbalance, CsphBalanceNames[sim->halo.balance], sim->outdir));
+  PetscCall(PetscPrintf(sim->comm, "csph: case %s, %s, scheme %s, %" PetscInt_FMT " particles on %d ranks (load imbalance %.3f, %s), output in %s\n", sim->name, CsphGeometryNames[sim->geom], sim->pair.name, sim->nglobal, (int)sim->size, (double)sim->halo.imbalance, CsphBalanceNames[sim->halo.balance], sim->outdir));
   PetscCall(CsphSimRun(sim));
   PetscCall(PetscPrintf(sim->comm, "csph: done: %" PetscInt_FMT " steps, t = %g, wall %.2f s; ParaView file %s/%s.xmf\n", sim->steps, (double)sim->t_end, sim->wall, sim->outdir, sim->name));
   PetscCall(CsphSimDestroy(&sim));

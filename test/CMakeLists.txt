@@ -52,3 +52,8 @@ set_tests_properties(restart_sod_planar restart_rk3bs_basic PROPERTIES ENVIRONME
 # a failing run (CFL 5) stops cleanly: one message, exit 3, final snapshot, restartable checkpoint
 add_test(NAME failure_cfl5 COMMAND ${SRC}/test/check_failure.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts ${CMAKE_BINARY_DIR}/test-output/failure)
 set_tests_properties(failure_cfl5 PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+
+# reduced-size extreme cases that the code survives (the full suite: scripts/stability_report)
+foreach(case toro3 toro123 water_air)
+  add_test(NAME extreme_${case} COMMAND ${PY} ${SRC}/test/check_extreme.py ${CMAKE_BINARY_DIR} ${case})
+endforeach()

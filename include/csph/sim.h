@@ -182,7 +182,7 @@ PETSC_EXTERN PetscErrorCode CsphOptionsChoice(PetscOptionItems *PetscOptionsObje
 /* One-line user errors: the handler prints "csph: error: <msg>" once and the run exits 2. */
 #define CSPH_ERR_INPUT PETSC_ERR_USER_INPUT
 /* A failed run (inadmissible state, time step below the floor): reported once, exit 3. */
-#define CSPH_ERR_FAIL PETSC_ERR_NOT_CONVERGED
+#define CSPH_ERR_FAIL 1001 /* outside PETSc's codes: no PETSc error is mistaken for it */
 #define CsphInputError(comm, ...) SETERRQ(comm, CSPH_ERR_INPUT, __VA_ARGS__)
 /* Option checks are skipped under -help, so every option is listed even without a case. */
 #define CsphRequire(sim, cond, ...) \

@@ -62,19 +62,18 @@ static PetscErrorCode Progress(CsphSim *sim, PetscInt step, PetscReal t, PetscRe
   PetscFunctionReturn(0);
 }
 
-/* Stops the run if the state is no longer finite. */
-static PetscErrorCode CheckFinite(CsphSim *sim, const PetscReal *X, PetscReal t, PetscInt step)
+/* A non-finite state after the last stage (no RHS saw it): flag the lowest-id particle. */
+static PetscErrorCode CheckFinite(CsphSim *sim, const PetscReal *X, PetscReal t)
 {
-  PetscInt bad = -1;
-
   PetscFunctionBegin;
-  for (PetscInt i = 0; i < sim->w.nown * CSPH_NSTATE && bad < 0; i++)
-    if (PetscIsInfOrNanReal(X[i])) bad = i / CSPH_NSTATE;
-  {
-    PetscInt any = bad >= 0 ? 1 : 0;
-    PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &any, 1, MPIU_INT, MPI_MAX, sim->comm));
-    if (any) SETERRQ(sim->comm, PETSC_ERR_FP, "non-finite state at t = %g, step %" PetscInt_FMT " (particle id %" PetscInt_FMT " on rank %d)", (double)t, step, bad >= 0 ? sim->w.id[bad] : -1, bad >= 0 ? sim->rank : -1);
+  sim->fail.local = PETSC_FALSE;
+  for (PetscInt i = 0; i < sim->w.nown; i++) {
+    PetscBool bad = PETSC_FALSE;
+    for (int c = 0; c < CSPH_NSTATE; c++) bad = (PetscBool)(bad || PetscIsInfOrNanReal(X[i * CSPH_NSTATE + c]));
+    if (bad && (!sim->fail.local || sim->w.id[i] < sim->w.id[sim->fail.lid])) { sim->fail.local = PETSC_TRUE; sim->fail.lid = i; }
   }
+  if (sim->fail.local) PetscCall(PetscArraycpy(sim->w.st, X, (size_t)sim->w.nown * CSPH_NSTATE));
+  PetscCall(CsphFailureCheck(sim, t, "non-finite state after the step"));
   PetscFunctionReturn(0);
 }
 
@@ -184,10 +183,14 @@ PetscErrorCode CsphSimRun(CsphSim *sim)
     PetscCall(TSGetStepNumber(sim->ts, &L->step));
     PetscCall(TSGetTimeStep(sim->ts, &L->dt_next));
     PetscCall(VecGetArrayRead(sim->X, &x));
-    PetscCall(CheckFinite(sim, x, L->t, L->step));
+    PetscCall(CheckFinite(sim, x, L->t));
     PetscCall(VecRestoreArrayRead(sim->X, &x));
     PetscCall(TSReset(sim->ts));
     PetscCall(DMSwarmDestroyGlobalVectorFromField(sim->sw, CSPH_FIELD_STATE, &sim->X));
+    if (sim->fail.set) {
+      PetscCall(Failure(sim, &good));
+      PetscFunctionReturn(CSPH_ERR_FAIL);
+    }
     sim->steps = L->step;
 
     PetscCall(CsphOutputDiagnostics(sim, L->t, L->t - t0, L->step));
@@ -203,7 +206,7 @@ PetscErrorCode CsphSimRun(CsphSim *sim)
     PetscCall(CsphDecompose(sim));
     PetscCall(CsphHaloBuild(sim));
   }
-  if (sim->progress_dt > 0) PetscCall(Progress(sim, L->step, L->t, 0.0, &last, PETSC_TRUE));
+  if (sim->progress_dt > 0) PetscCall(Progress(sim, L->step, L->t, L->dt_next, &last, PETSC_TRUE));
   PetscCall(CsphOutputFinish(sim, L->t));
   PetscCall(PetscLogStagePop());
   PetscFunctionReturn(0);

@@ -12,5 +12,5 @@ PetscErrorCode CsphRiemannFromName(const char *name, CsphRiemann *rs)
   PetscFunctionBegin;
   for (size_t i = 0; i < sizeof(registry) / sizeof(registry[0]); i++)
     if (!strcmp(name, registry[i].name)) { *rs = registry[i]; PetscFunctionReturn(0); }
-  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER_INPUT, "-csph_riemann: unknown contact solver '%s' (choices: acoustic, shock)", name);
+  SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "-csph_riemann: unknown contact solver '%s' (choices: acoustic, shock)", name);
 }

@@ -86,6 +86,15 @@ PetscErrorCode CsphSceneSetFromOptions(CsphSim *sim)
   PetscFunctionBegin;
   PetscOptionsBegin(sim->comm, NULL, "csph scene: materials and bodies", "csph");
   PetscCall(PetscOptionsStringArray("-csph_materials", "Comma-separated material names", "", names, &nm, &set));
+  {
+    /* the array holds CSPH_MAX_MATERIALS names: a longer list would be cut silently */
+    char      buf[4096];
+    PetscBool has;
+    PetscCall(PetscOptionsGetString(NULL, NULL, "-csph_materials", buf, sizeof(buf), &has));
+    PetscInt commas = 0;
+    for (char *c = buf; has && *c; c++) commas += *c == ',';
+    CsphRequire(sim, !has || commas < CSPH_MAX_MATERIALS, "-csph_materials: at most %d materials, got %d", CSPH_MAX_MATERIALS, (int)commas + 1);
+  }
   CsphRequire(sim, set && nm > 0, "-csph_materials: no materials declared (for example -csph_materials air)");
   if (!set || nm == 0) { /* -help without a case: list the options of one gas body */
     PetscCall(PetscStrallocpy("gas", &names[0]));
