@@ -46,16 +46,20 @@ static inline PetscReal CsphWendland2dW(PetscReal q)
   PetscReal t = 1.0 - 0.5 * q;
   return -5.0 * q * t * t * t;
 }
+/* dW/dq (without sigma / h^2) of kernel type kt; the one place the pair passes dispatch on it */
+static inline PetscReal CsphKerneldWq(CsphKernelType kt, PetscReal q)
+{
+  switch (kt) {
+  case CSPH_KERNEL_WENDLAND2: return CsphWendland2dW(q);
+  default: return CsphCubicdW(q);
+  }
+}
 static inline PetscReal CsphKernelW(const CsphKernel *k, PetscReal q, PetscReal h)
 {
-  PetscReal w = k->type == CSPH_KERNEL_CUBIC ? CsphCubicW(q) : CsphWendland2W(q);
+  PetscReal w = k->type == CSPH_KERNEL_WENDLAND2 ? CsphWendland2W(q) : CsphCubicW(q);
   return k->sigma * w / (h * h);
 }
-static inline PetscReal CsphKerneldW(const CsphKernel *k, PetscReal q, PetscReal h)
-{
-  PetscReal w = k->type == CSPH_KERNEL_CUBIC ? CsphCubicdW(q) : CsphWendland2dW(q);
-  return k->sigma * w / (h * h);
-}
+static inline PetscReal CsphKerneldW(const CsphKernel *k, PetscReal q, PetscReal h) { return k->sigma * CsphKerneldWq(k->type, q) / (h * h); }
 
 #ifdef __cplusplus
 }

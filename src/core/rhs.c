@@ -40,18 +40,18 @@ PetscErrorCode CsphDerive(CsphSim *sim, PetscInt n)
     const CsphMaterial *mat = &sim->scene.mat[m];
     mat->eos->eval(mat, w->matstart[m + 1] - w->matstart[m], w->matidx + w->matstart[m], rho, w->e, w->P, w->c);
   }
-  /* admissibility of owned particles: finite, rho > 0, c^2 >= 0 (the EOS flags c = -1), r > 0 */
   sim->fail.local = PETSC_FALSE;
-  for (PetscInt i = 0; i < w->nown && i < n; i++) {
-    const PetscReal *s  = &w->st[i * CSPH_NSTATE];
-    PetscBool        ok = (PetscBool)(rho[i] > 0 && w->c[i] >= 0 && (!axi || s[CSPH_X] > 0));
-    for (int c = 0; c < CSPH_NSTATE; c++) ok = (PetscBool)(ok && !PetscIsInfOrNanReal(s[c]));
-    if (!ok && (!sim->fail.local || w->id[i] < w->id[sim->fail.lid])) { sim->fail.local = PETSC_TRUE; sim->fail.lid = i; }
-  }
   for (PetscInt i = 0; i < n; i++) {
     const PetscReal *s = &w->st[i * CSPH_NSTATE];
     CsphPart        *p = &w->pu[i];
     const PetscReal  r = axi ? s[CSPH_X] : 1.0;
+    /* admissibility of owned particles: rho > 0, c^2 >= 0 (the EOS flags c = -1), r > 0, finite
+       (a NaN anywhere in the state reaches rho or c) */
+    if (i < w->nown && !(rho[i] > 0 && w->c[i] >= 0 && r > 0 && !PetscIsInfOrNanReal(s[CSPH_X] + s[CSPH_Y] + s[CSPH_UX] + s[CSPH_UY] + s[CSPH_E])) &&
+        (!sim->fail.local || w->id[i] < w->id[sim->fail.lid])) {
+      sim->fail.local = PETSC_TRUE;
+      sim->fail.lid   = i;
+    }
     p->x[0]            = s[CSPH_X];
     p->x[1]            = s[CSPH_Y];
     p->u[0]            = s[CSPH_UX];

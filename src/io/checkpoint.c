@@ -14,8 +14,8 @@ PetscErrorCode CsphCheckpointWrite(CsphSim *sim, const char *name)
   PetscReal *st, *mass, *rho0, *bst, *bm, *br;
   int       *bmat;
   long long *bid, step = sim->loop.step, snap = sim->snap, N = sim->nglobal;
-  char       path[PETSC_MAX_PATH_LEN + 64], tmp[PETSC_MAX_PATH_LEN + 80];
-  hid_t      fapl, file, fs1, fs6;
+  char       path[PETSC_MAX_PATH_LEN + 64];
+  hid_t      file, fs1, fs6;
   double     tot[4] = {sim->tot0.mass, sim->tot0.mom[0], sim->tot0.mom[1], sim->tot0.energy};
 
   PetscFunctionBegin;
@@ -42,12 +42,7 @@ PetscErrorCode CsphCheckpointWrite(CsphSim *sim, const char *name)
   PetscCall(DMSwarmRestoreField(sim->sw, CSPH_FIELD_STATE, NULL, NULL, (void **)&st));
 
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", sim->outdir, name));
-  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
-  fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_fapl_mpio(fapl, sim->comm, MPI_INFO_NULL);
-  file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
-  PetscCheck(file >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s", tmp);
+  PetscCall(CsphH5Create(sim->comm, path, &file));
   CsphH5Attr(file, "time", H5T_NATIVE_DOUBLE, &sim->loop.t);
   CsphH5Attr(file, "dt_next", H5T_NATIVE_DOUBLE, &sim->loop.dt_next);
   CsphH5Attr(file, "t_out", H5T_NATIVE_DOUBLE, &sim->loop.t_out);
@@ -72,9 +67,7 @@ PetscErrorCode CsphCheckpointWrite(CsphSim *sim, const char *name)
   PetscCall(CsphH5WriteRows(file, "material", H5T_NATIVE_INT, fs1, bmat, n, 1));
   PetscCall(CsphH5WriteRows(file, "id", H5T_NATIVE_LLONG, fs1, bid, n, 1));
   H5Sclose(fs1); H5Sclose(fs6);
-  H5Fclose(file);
-  PetscCallMPI(MPI_Barrier(sim->comm));
-  if (sim->rank == 0) PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s", tmp);
+  PetscCall(CsphH5Commit(sim->comm, file, path));
   PetscCall(PetscFree5(bst, bm, br, bmat, bid));
   PetscCall(PetscFree2(perm, sid));
   PetscCall(PetscLogEventEnd(sim->ev_output, 0, 0, 0, 0));

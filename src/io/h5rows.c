@@ -1,5 +1,6 @@
 /* Collective HDF5 helpers: datasets whose rows are particles in id order. */
 #include "h5rows.h"
+#include <stdio.h>
 
 /* File dataspace of N rows x ncomp with this rank's rows selected: the sorted ids sid[0..n)
    as contiguous runs (particles of one rank are mostly runs of consecutive ids, so the
@@ -48,3 +49,34 @@ void CsphH5Attr(hid_t file, const char *name, hid_t type, const void *v)
   H5Aclose(a); H5Sclose(s);
 }
 
+
+/* Collective create of PATH.tmp; CsphH5Commit closes it and renames it to PATH, so a crash
+   never leaves a half-written PATH. */
+PetscErrorCode CsphH5Create(MPI_Comm comm, const char *path, hid_t *file)
+{
+  char  tmp[PETSC_MAX_PATH_LEN + 80];
+  hid_t fapl;
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
+  fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
+  *file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  PetscCheck(*file >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s", tmp);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphH5Commit(MPI_Comm comm, hid_t file, const char *path)
+{
+  char        tmp[PETSC_MAX_PATH_LEN + 80];
+  PetscMPIInt rank;
+
+  PetscFunctionBegin;
+  H5Fclose(file);
+  PetscCallMPI(MPI_Barrier(comm));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
+  if (rank == 0) PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s", tmp);
+  PetscFunctionReturn(0);
+}

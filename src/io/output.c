@@ -136,8 +136,8 @@ PetscErrorCode CsphOutputSnapshot(CsphSim *sim, PetscReal t, PetscInt step)
   PetscReal *st, *pos, *vel, *sc[5];
   int       *mat, *rank;
   long long *id;
-  char       path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 48];
-  hid_t      fapl, file, fs1, fs2;
+  char       path[PETSC_MAX_PATH_LEN + 32];
+  hid_t      file, fs1, fs2;
   long long  stp = step;
   PetscInt  *perm, *sid;
 
@@ -163,12 +163,7 @@ PetscErrorCode CsphOutputSnapshot(CsphSim *sim, PetscReal t, PetscInt step)
     mat[k] = (int)w->mat[i]; rank[k] = sim->rank; id[k] = w->id[i];
   }
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/snap_%04" PetscInt_FMT ".h5", sim->outdir, sim->snap));
-  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
-  fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_fapl_mpio(fapl, sim->comm, MPI_INFO_NULL);
-  file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
-  PetscCheck(file >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create %s", tmp);
+  PetscCall(CsphH5Create(sim->comm, path, &file));
   CsphH5Attr(file, "time", H5T_NATIVE_DOUBLE, &t);
   CsphH5Attr(file, "step", H5T_NATIVE_LLONG, &stp);
   fs1 = CsphH5RowSpace(sid, n, 1, sim->nglobal);
@@ -183,9 +178,7 @@ PetscErrorCode CsphOutputSnapshot(CsphSim *sim, PetscReal t, PetscInt step)
   PetscCall(CsphH5WriteRows(file, "rank", H5T_NATIVE_INT, fs1, rank, n, 1));
   PetscCall(CsphH5WriteRows(file, "id", H5T_NATIVE_LLONG, fs1, id, n, 1));
   H5Sclose(fs1); H5Sclose(fs2);
-  H5Fclose(file);
-  PetscCallMPI(MPI_Barrier(sim->comm));
-  if (sim->rank == 0) PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s", tmp);
+  PetscCall(CsphH5Commit(sim->comm, file, path));
   PetscCall(PetscFree2(perm, sid));
   PetscCall(PetscFree3(mat, rank, id));
   for (int k = 0; k < 5; k++) PetscCall(PetscFree(sc[k]));

@@ -16,7 +16,7 @@ static inline void PairGrad(PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, 
   GradCtx        *ctx = (GradCtx *)vctx;
   const CsphPart *a = &ctx->ps[i], *b = &ctx->ps[j];
   const PetscReal d = PetscSqrtReal(r2), q = d / hab;
-  const PetscReal dw = ctx->kt == CSPH_KERNEL_CUBIC ? CsphCubicdW(q) : CsphWendland2dW(q);
+  const PetscReal dw = CsphKerneldWq(ctx->kt, q);
   const PetscReal gw = ctx->sigma * dw / (hab * hab * hab * d); /* grad_a W = gw (dx, dy) */
   const PetscReal gx = gw * dx, gy = gw * dy;
   const PetscReal Sa = a->V / a->r, Sb = b->V / b->r;

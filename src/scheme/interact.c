@@ -25,7 +25,7 @@ typedef struct {
 static inline PetscReal GradW(const ForceCtx *ctx, PetscReal d, PetscReal hab)
 {
   const PetscReal q  = d / hab;
-  const PetscReal dw = ctx->kt == CSPH_KERNEL_CUBIC ? CsphCubicdW(q) : CsphWendland2dW(q);
+  const PetscReal dw = CsphKerneldWq(ctx->kt, q);
   return ctx->sigma * dw / (hab * hab * hab); /* W'_ab / h_ab */
 }
 
