@@ -37,6 +37,7 @@ install(TARGETS csph csph_exe
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/csph DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/csph/cases)
+install(PROGRAMS scripts/csph_error scripts/csph_ref.py scripts/sedov.py DESTINATION ${CMAKE_INSTALL_DATADIR}/csph/scripts)
 
 option(CSPH_TESTS "Build the Catch2 tests" ON)
 if(CSPH_TESTS)

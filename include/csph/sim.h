@@ -134,7 +134,8 @@ typedef struct CsphSim {
   double       rss0;  /* resident set size (bytes) when the simulation was created */
   PetscBool    help;
   PetscLogDouble wall0;
-  PetscInt     steps;
+  PetscInt     steps, step0; /* step0, t0: where this run segment began (after a restart) */
+  PetscReal    t0;
   /* profiling */
   PetscLogEvent ev_grad, ev_rhs, ev_halo, ev_derive, ev_neigh, ev_pairs, ev_migrate, ev_output, ev_decomp;
   PetscLogStage st_setup, st_run, st_output;

@@ -56,7 +56,7 @@ static PetscErrorCode Progress(CsphSim *sim, PetscInt step, PetscReal t, PetscRe
   if (!force && (sim->progress_dt <= 0 || now - *last < sim->progress_dt)) PetscFunctionReturn(0);
   *last = now;
   {
-    PetscLogDouble el = now - sim->wall0, eta = t > 0 ? el * (sim->t_end - t) / t : 0;
+    PetscLogDouble el = now - sim->wall0, eta = t > sim->t0 ? el * (sim->t_end - t) / (t - sim->t0) : 0;
     PetscCall(PetscPrintf(sim->comm, "csph: step %6" PetscInt_FMT "  t = %.5e  dt = %.3e  wall = %.1f s  ETA = %.1f s\n", step, (double)t, (double)dt, el, eta));
   }
   PetscFunctionReturn(0);
@@ -113,7 +113,9 @@ PetscErrorCode CsphSimRun(CsphSim *sim)
 
   PetscFunctionBegin;
   PetscCall(PetscTime(&sim->wall0));
-  last = sim->wall0;
+  last       = sim->wall0;
+  sim->step0 = L->step;
+  sim->t0    = L->t;
   PetscCall(PetscLogStagePush(sim->st_run));
   if (!sim->restarted) {
     PetscCall(CsphOutputSnapshot(sim, L->t, L->step));

@@ -250,7 +250,7 @@ PetscErrorCode CsphOutputFinish(CsphSim *sim, PetscReal t)
     fprintf(f, "  \"case\": \"%s\",\n  \"geometry\": \"%s\",\n  \"scheme\": \"%s\",\n  \"kernel\": \"%s\",\n  \"particles\": %d,\n  \"ranks\": %d,\n  \"steps\": %d,\n", sim->name, CsphGeometryNames[sim->geom], sim->pair.name, sim->kernel.name, (int)sim->nglobal, (int)sim->size, (int)sim->steps);
     fprintf(f, "  \"t_end\": %.17g,\n  \"wall_seconds\": %.6f,\n  \"snapshots\": %d,\n  \"energy_drift\": %.6e,\n  \"reference\": \"%s\",\n  \"xdmf\": \"%s.xmf\",\n", (double)t, (double)sim->wall, (int)sim->snap, (double)(a->energy != 0 ? (b->energy - a->energy) / PetscAbsReal(a->energy) : 0), sim->reference, sim->name);
     fprintf(f, "  \"balance\": \"%s\",\n  \"imbalance_initial\": %.4f,\n  \"imbalance_final\": %.4f,\n  \"imbalance_max\": %.4f,\n  \"repartitions\": %d,\n", CsphBalanceNames[sim->halo.balance], (double)sim->halo.imbalance0, (double)sim->halo.imbalance, (double)sim->halo.imbalance_max, (int)sim->halo.repartitions);
-    fprintf(f, "  \"particle_steps_per_second_per_core\": %.6e,\n  \"peak_rss_bytes\": %.0f,\n  \"bytes_per_particle\": %.1f\n}\n", sim->wall > 0 ? (double)sim->nglobal * sim->steps / (sim->wall * sim->size) : 0.0, mem[1], mem[0] / (double)sim->nglobal);
+    fprintf(f, "  \"particle_steps_per_second_per_core\": %.6e,\n  \"peak_rss_bytes\": %.0f,\n  \"bytes_per_particle\": %.1f\n}\n", sim->wall > 0 ? (double)sim->nglobal * (sim->steps - sim->step0) / (sim->wall * sim->size) : 0.0, mem[1], mem[0] / (double)sim->nglobal);
     fclose(f);
   }
   PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s", tmp);
