@@ -32,8 +32,9 @@ PetscErrorCode CsphDerive(CsphSim *sim, PetscInt n)
     const PetscReal  k = 0.5 * (s[CSPH_UX] * s[CSPH_UX] + s[CSPH_UY] * s[CSPH_UY]);
     rho[i]             = w->rho0[i] * PetscExpReal(-s[CSPH_EPS]);
     w->e[i]            = s[CSPH_E] - k;
-    /* E - |U|^2/2 carries a round-off of order eps |U|^2: a cold gas (e = 0) must not fail on it */
-    if (w->e[i] < 0 && w->e[i] > -64 * PETSC_MACHINE_EPSILON * k) w->e[i] = 0;
+    /* E - |U|^2/2 of a cold gas (e = 0) carries the round-off of E's pair sums, of order
+       1e-13 |U|^2 after a few steps: below 1e-10 of the kinetic energy it is taken as 0 */
+    if (w->e[i] < 0 && w->e[i] > -1e-10 * k) w->e[i] = 0;
   }
   GroupByMaterial(w, n, sim->scene.nmat);
   for (PetscInt m = 0; m < sim->scene.nmat; m++) {
