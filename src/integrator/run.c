@@ -4,7 +4,6 @@
    the step of fixed-step methods and the upper step limit of adaptive ones (TSAdaptSetStepLimits). */
 #include <csph/sim.h>
 #include <petscdmshell.h>
-#include <petsc/private/tsimpl.h> /* ts->reason after a failed step */
 
 /* The TS and its options (-ts_*); the state vector comes per step. */
 PetscErrorCode CsphTSCreate(CsphSim *sim)
@@ -167,7 +166,9 @@ PetscErrorCode CsphSimRun(CsphSim *sim)
     PetscCall(TSSetMaxSteps(sim->ts, L->step + 1));
     PetscCall(TSRestartStep(sim->ts));
     ierr = TSSolve(sim->ts, sim->X);
-    if (ierr == CSPH_ERR_FAIL || (ierr == 0 && sim->ts->reason < 0)) {
+    TSConvergedReason reason = TS_CONVERGED_ITERATING;
+    if (ierr == 0) PetscCall(TSGetConvergedReason(sim->ts, &reason));
+    if (ierr == CSPH_ERR_FAIL || reason < 0) {
       if (!sim->fail.set) { /* TS gave up (e.g. an adaptive step collapsed) */
         sim->fail.local = PETSC_FALSE;
         PetscCall(CsphFailureCheck(sim, L->t, "TS step failed"));
