@@ -19,13 +19,16 @@ CASES = {
     # strong shock: the acoustic impedance lets the rarefaction tail go negative, the shock
     # impedance holds (before/after in docs/stability/report-reduced.md)
     "toro3": (["-csph_riemann", "shock", "-csph_dx", "0.005"], 1.771e-01, 1.914e-04),
-    # two rarefactions into near-vacuum (the default MUSCL + correction)
-    "toro123": (["-csph_dx", "0.005"], 7.067e-02, None),
+    # two rarefactions into near-vacuum (the default MUSCL + correction); at full size it failed
+    # (negative e at step 340) until the contact pressure was floored at -p_inf (0 for a gas)
+    "toro123": (["-csph_dx", "0.005"], 7.162e-02, None),
+    "toro123_full": ([], 2.918e-02, None),
     # stiffened-gas water against air (no reconstruction across the interface)
-    "water_air": (["-csph_dx", "0.005"], 6.981e+00, None),
+    "water_air": (["-csph_dx", "0.005"], 7.032e+00, None),
 }
 extra, l1_meas, shock_meas = CASES[case]
-out = os.path.join(build, "test-output", "extreme", case)
+case = case.replace("_full", "")
+out = os.path.join(build, "test-output", "extreme", sys.argv[2])
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
 cmd = ["mpiexec", "-n", "2", os.path.join(build, "csph"), "-options_file", os.path.join(root, "cases", case + ".opts"),
        "-csph_output", out, "-csph_progress", "0"] + extra

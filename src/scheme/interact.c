@@ -20,6 +20,9 @@ typedef struct {
   CsphRiemannFn    rs;
   CsphLimiterFn    lim;
   PetscReal        shock_s; /* 0: acoustic impedance */
+  /* floor of the contact pressure, -p_inf of the material (0 for a gas): in a strong rarefaction
+     the acoustic P* goes negative, a tension a gas cannot carry, whose work drives e below 0 */
+  PetscReal        pfloor[CSPH_MAX_MATERIALS];
 } ForceCtx;
 
 static inline PetscReal GradW(const ForceCtx *ctx, PetscReal d, PetscReal hab)
@@ -53,6 +56,7 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, PetscReal dx, PetscRea
   if (ctx->shock_s > 0) CsphShockImpedance(&l, &r, a->rho, b->rho, ctx->shock_s);
   if (ctx->rs) ctx->rs(&l, &r, &Ps, &Us);
   else CsphRiemannAcoustic(&l, &r, &Ps, &Us);
+  Ps = PetscMax(Ps, PetscMax(ctx->pfloor[a->mat], ctx->pfloor[b->mat]));
   PairFactors(ctx, a, b, gw, &ca, &cb);
   const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps;
   fa->deps -= ca * (Us - l.U);
@@ -101,6 +105,7 @@ static inline void PairGeneral(PetscInt i, PetscInt j, PetscReal dx, PetscReal d
   if (ctx->shock_s > 0) CsphShockImpedance(&l, &r, ql[CSPH_Q_RHO], qr[CSPH_Q_RHO], ctx->shock_s);
   if (ctx->rs) ctx->rs(&l, &r, &Ps, &Us);
   else CsphRiemannAcoustic(&l, &r, &Ps, &Us);
+  Ps = PetscMax(Ps, PetscMax(ctx->pfloor[a->mat], ctx->pfloor[b->mat]));
   PairFactors(ctx, a, b, gw, &ca, &cb);
   /* momentum and energy (eqs. 16-17): exact pair exchange of P~* along n and P~* U~* */
   const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps;
@@ -154,6 +159,7 @@ PetscErrorCode CsphPairLoop(CsphSim *sim)
   ctx.ps = w->ps; ctx.gs = w->gs; ctx.acc = w->acc; ctx.kt = sim->kernel.type; ctx.sigma = sim->kernel.sigma;
   ctx.K = sim->pair.K; ctx.lim = sim->limiter.f;
   ctx.shock_s = sim->riemann.shock ? sim->shock_s : 0.0;
+  for (PetscInt m = 0; m < sim->scene.nmat; m++) ctx.pfloor[m] = -sim->scene.mat[m].pinf;
   /* the acoustic solver is inlined; other registered solvers go through their pointer */
   ctx.rs = (!strcmp(sim->riemann.name, "acoustic") || !strcmp(sim->riemann.name, "shock")) ? NULL : sim->riemann.solve;
   if (sim->reconstruction == CSPH_RECON_MUSCL && sim->correction == CSPH_CORR_KGC) CsphCellWalk(&w->cl, w->ps, w->nown, PairMusclKgc, &ctx);
