@@ -12,7 +12,8 @@ import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(here)
-sys.argv += [] if len(sys.argv) > 2 else ["?"]
+if len(sys.argv) != 3:
+    sys.exit(__doc__)
 build, case = sys.argv[1], sys.argv[2]
 # case: (options at reduced size, measured L1(rho), measured shock error)
 CASES = {

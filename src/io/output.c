@@ -239,7 +239,6 @@ PetscErrorCode CsphOutputFinish(CsphSim *sim, PetscReal t)
   }
   if (sim->rank) PetscFunctionReturn(0);
   if (sim->diag) { fclose(sim->diag); sim->diag = NULL; }
-  (void)0;
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/run.json", sim->outdir));
   PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
   {
