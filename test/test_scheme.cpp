@@ -197,3 +197,43 @@ TEST_CASE("total z-momentum and energy stay conserved over TS steps", "[conserva
     CsphSimDestroy(&sim);
   }
 }
+
+TEST_CASE("internal-energy form and two-shock solver keep the pair exchange conservative per RHS", "[conservation][energy]")
+{
+  // -csph_energy internal evolves e with de = dE - U.dU: sum m (de + U.dU) is the total-energy
+  // balance and must vanish to round-off like the total form's sum m dE (docs/method-notes.md 8)
+  for (const char *variant : kVariants)
+  for (const char *extra : {" -csph_energy internal", " -csph_energy internal -csph_riemann shock", " -csph_riemann shock"}) {
+    CsphSim *sim = MakeSim(Blob("axisymmetric", "harmonic") + variant + extra);
+    REQUIRE(sim);
+    const bool internal = sim->energy == CSPH_ENERGY_INTERNAL;
+    {
+      State st = GetState(sim);
+      for (PetscInt i = 0; i < st.n; i++) {
+        PetscReal *x  = &st.x[i * CSPH_NSTATE];
+        long       id = sim->w.id[i];
+        x[CSPH_UX] += 0.2 * Hash(id, 0);
+        x[CSPH_UY] += 0.2 * Hash(id, 1);
+        x[CSPH_EPS] = 0.1 * Hash(id, 2);
+        x[CSPH_E] += 0.5 * Hash(id, 3) + (internal ? 0.0 : 0.5 * (x[CSPH_UX] * x[CSPH_UX] + x[CSPH_UY] * x[CSPH_UY]));
+      }
+      RestoreState(sim, st);
+    }
+    State    st = GetState(sim);
+    std::vector<double> x(st.x, st.x + st.n * CSPH_NSTATE);
+    RestoreState(sim, st);
+    auto     f = Rhs(sim);
+    double   s[4] = {0, 0, 0, 0};
+    for (PetscInt i = 0; i < sim->w.nown; i++) {
+      const double m = sim->w.mass[i], *fi = &f[i * CSPH_NSTATE], *xi = &x[i * CSPH_NSTATE];
+      const double dE = fi[CSPH_E] + (internal ? xi[CSPH_UX] * fi[CSPH_UX] + xi[CSPH_UY] * fi[CSPH_UY] : 0.0);
+      s[0] += m * fi[CSPH_UY]; s[1] += std::fabs(m * fi[CSPH_UY]);
+      s[2] += m * dE;          s[3] += std::fabs(m * dE);
+    }
+    GlobalSum(s, 4);
+    INFO(variant << extra << ": z-momentum " << std::fabs(s[0]) / s[1] << ", energy " << std::fabs(s[2]) / s[3]);
+    CHECK(std::fabs(s[0]) / s[1] < 1e-13);
+    CHECK(std::fabs(s[2]) / s[3] < 1e-13);
+    CsphSimDestroy(&sim);
+  }
+}

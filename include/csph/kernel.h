@@ -54,6 +54,8 @@ static inline PetscReal CsphKerneldWq(CsphKernelType kt, PetscReal q)
   default: return CsphCubicdW(q);
   }
 }
+/* q where |dW/dq| is largest: 2/3 for the cubic spline, 1/2 for Wendland C2 */
+static inline PetscReal CsphKernelQPeak(CsphKernelType kt) { return kt == CSPH_KERNEL_WENDLAND2 ? 0.5 : 2.0 / 3.0; }
 static inline PetscReal CsphKernelW(const CsphKernel *k, PetscReal q, PetscReal h)
 {
   PetscReal w = k->type == CSPH_KERNEL_WENDLAND2 ? CsphWendland2W(q) : CsphCubicW(q);

@@ -23,16 +23,31 @@ typedef struct {
   PetscBool     shock; /* impedance Z = rho (c + s max(U_l - U_r, 0)) in compression */
 } CsphRiemann;
 
-/* Shock impedance (method.md sec. 4): in compression the acoustic impedance rho c is raised by
-   rho s |dU|, the linear Us-up shock relation, so strong shocks get a contact pressure close
-   to the two-shock solution instead of the acoustic underestimate. */
-static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, PetscReal rhol, PetscReal rhor, PetscReal s)
+/* Shock impedance (method.md sec. 4: Z = rho (c + s |dU|)), solved consistently as in the
+   two-shock solver of Dukowicz (J. Comput. Phys. 61 (1985) 119): each side's wave obeys
+   P* = P_k + rho_k (c_k + s_k w_k) w_k with w_k the velocity jump across that wave
+   (w_l = U_l - U*, w_r = U* - U_r; a positive w is a shock, the linear U_s = c + s u_p
+   Hugoniot; a negative w keeps the acoustic impedance). s = (gamma + 1)/2 makes the strong-shock
+   pressure of a gamma-law gas exact. Newton on F(U*) = P*_left - P*_right (strictly decreasing)
+   from the acoustic U*; on return l->Z, r->Z are the secant impedances of the converged waves,
+   so the acoustic formula below reproduces U* and P* exactly. Unlike an impedance built from
+   the approach speed U_l - U_r alone, this answers a pressure jump (a hot gas against a cold
+   one at rest, Sedov, LeBlanc) with a shock at once. */
+static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, PetscReal rhol, PetscReal rhor, PetscReal sl, PetscReal sr)
 {
-  const PetscReal du = l->U - r->U;
-  if (du > 0) {
-    l->Z += rhol * s * du;
-    r->Z += rhor * s * du;
+  const PetscReal Zl = l->Z, Zr = r->Z, al = rhol * sl, ar = rhor * sr;
+  PetscReal       u = Zl + Zr > 0 ? (l->U * Zl + r->U * Zr + (l->P - r->P)) / (Zl + Zr) : 0.5 * (l->U + r->U);
+  for (int it = 0; it < 20; it++) {
+    const PetscReal wl = l->U - u, wr = u - r->U, pl = PetscMax(wl, 0), pr = PetscMax(wr, 0);
+    const PetscReal F  = l->P + (Zl + al * pl) * wl - r->P - (Zr + ar * pr) * wr;
+    const PetscReal dF = Zl + 2 * al * pl + Zr + 2 * ar * pr; /* -F'(u) */
+    if (!(dF > 0)) break;
+    const PetscReal du = F / dF;
+    u += du;
+    if (PetscAbsReal(du) <= 1e-13 * (PetscAbsReal(l->U) + PetscAbsReal(r->U) + PetscAbsReal(u)) + 1e-300) break;
   }
+  l->Z = Zl + al * PetscMax(l->U - u, 0);
+  r->Z = Zr + ar * PetscMax(u - r->U, 0);
 }
 
 /* Acoustic solution (method.md sec. 4):

@@ -45,6 +45,12 @@ typedef struct {
    orders cells the same way on every rank (CsphAddMirrors). */
 static inline PetscInt CsphImageCode(PetscInt sx, PetscInt sy) { return (sx + 3) * 7 + (sy + 3); }
 
+/* What the energy slot of the state holds: E = e + |U|^2/2 (the talk's eqs. 14, 17; total energy
+   conserved to round-off by every RK step) or e (same semi-discrete exchange, de = dE - U.dU;
+   e cannot go negative through the O(dt^2) kinetic-energy error of E - |U|^2/2). */
+typedef enum { CSPH_ENERGY_TOTAL = 0, CSPH_ENERGY_INTERNAL = 1 } CsphEnergyForm;
+PETSC_EXTERN const char *CsphEnergyNames[];
+
 typedef enum { CSPH_BALANCE_NONE = 0, CSPH_BALANCE_SLAB = 1, CSPH_BALANCE_METIS = 2 } CsphBalanceType;
 PETSC_EXTERN const char *CsphBalanceNames[];
 
@@ -104,6 +110,7 @@ typedef struct CsphSim {
   CsphLimiter  limiter;
   PetscReal    kgc_eig_min;
   PetscReal    shock_s;
+  PetscInt     energy;   /* CsphEnergyForm */
   CsphScene    scene;
   CsphDomain   domain;
   char         reference[PETSC_MAX_PATH_LEN];

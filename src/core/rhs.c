@@ -2,6 +2,8 @@
    pair loop, per-particle geometric sources (method.md eqs. 12-14). */
 #include <csph/sim.h>
 
+const char *CsphEnergyNames[] = {"total", "internal", NULL};
+
 /* Groups owned + halo particles by material, so the EOS runs over arrays per material. */
 static void GroupByMaterial(CsphWork *w, PetscInt n, PetscInt nmat)
 {
@@ -31,7 +33,7 @@ PetscErrorCode CsphDerive(CsphSim *sim, PetscInt n)
     const PetscReal *s = &w->st[i * CSPH_NSTATE];
     const PetscReal  k = 0.5 * (s[CSPH_UX] * s[CSPH_UX] + s[CSPH_UY] * s[CSPH_UY]);
     rho[i]             = w->rho0[i] * PetscExpReal(-s[CSPH_EPS]);
-    w->e[i]            = s[CSPH_E] - k;
+    w->e[i]            = sim->energy == CSPH_ENERGY_INTERNAL ? s[CSPH_E] : s[CSPH_E] - k;
     /* E - |U|^2/2 of a cold gas (e = 0) carries the round-off of E's pair sums, of order
        1e-13 |U|^2 after a few steps: below 1e-10 of the kinetic energy it is taken as 0 */
     if (w->e[i] < 0 && w->e[i] > -1e-10 * k) w->e[i] = 0;
@@ -119,6 +121,12 @@ PetscErrorCode CsphRHSLocal(CsphSim *sim, const PetscReal *X, PetscReal *F)
     f[CSPH_E]    = w->acc[k].dE;
   }
   CsphSources(sim, F);
+  if (sim->energy == CSPH_ENERGY_INTERNAL)
+    for (PetscInt i = 0; i < n; i++) {
+      PetscReal *f = &F[i * CSPH_NSTATE];
+      const PetscReal *s = &X[i * CSPH_NSTATE];
+      f[CSPH_E] -= s[CSPH_UX] * f[CSPH_UX] + s[CSPH_UY] * f[CSPH_UY]; /* de = dE - U.dU */
+    }
   PetscCall(PetscLogEventEnd(sim->ev_rhs, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -222,7 +230,7 @@ PetscErrorCode CsphTotalsCompute(CsphSim *sim, const PetscReal *X, CsphTotals *t
     s[0] += m;
     s[1] += m * x[CSPH_UX];
     s[2] += m * x[CSPH_UY];
-    s[3] += m * x[CSPH_E];
+    s[3] += m * (x[CSPH_E] + (sim->energy == CSPH_ENERGY_INTERNAL ? 0.5 * (x[CSPH_UX] * x[CSPH_UX] + x[CSPH_UY] * x[CSPH_UY]) : 0.0));
   }
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, s, 4, MPIU_REAL, MPIU_SUM, sim->comm));
   t->mass = s[0]; t->mom[0] = s[1]; t->mom[1] = s[2]; t->energy = s[3];

@@ -87,8 +87,8 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   sim->pair = sim->geom == CSPH_GEOM_PLANAR ? CsphSchemePlanar : sim->scheme;
   PetscCall(PetscOptionsString("-csph_riemann", "Contact solver: acoustic, shock (impedance rho (c + s |dU|) in compression)", "", riemann, riemann, sizeof(riemann), NULL));
   PetscCall(CsphRiemannFromName(riemann, &sim->riemann));
-  sim->shock_s = 1.0;
-  PetscCall(PetscOptionsReal("-csph_shock_s", "Slope s of the shock impedance (-csph_riemann shock)", "", sim->shock_s, &sim->shock_s, NULL));
+  sim->shock_s = 0.0;
+  PetscCall(PetscOptionsReal("-csph_shock_s", "Slope s of the shock Hugoniot U_s = c + s u_p (-csph_riemann shock); 0: (gamma + 1)/2 per material, exact for strong shocks", "", sim->shock_s, &sim->shock_s, NULL));
   CsphRequire(sim, sim->shock_s >= 0, "-csph_shock_s: must be >= 0, got %g", (double)sim->shock_s);
   PetscCall(PetscOptionsString("-csph_kernel", "Smoothing kernel: cubic, wendland2", "", kernel, kernel, sizeof(kernel), NULL));
   PetscCall(CsphKernelFromName(kernel, &sim->kernel));
@@ -125,6 +125,8 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   sim->kgc_eig_min = 0.25;
   PetscCall(PetscOptionsReal("-csph_kgc_eig_min", "Smallest eigenvalue of the correction matrix L before inversion (free-surface guard)", "", sim->kgc_eig_min, &sim->kgc_eig_min, NULL));
   CsphRequire(sim, sim->kgc_eig_min > 0 && sim->kgc_eig_min <= 1, "-csph_kgc_eig_min: expected 0 < value <= 1, got %g", (double)sim->kgc_eig_min);
+  sim->energy = CSPH_ENERGY_TOTAL;
+  PetscCall(CsphChoice(sim->comm, "-csph_energy", "Energy variable of the state: total (exactly conserved) or internal (positive for cold and near-vacuum gas)", CsphEnergyNames, &sim->energy, NULL));
   sim->reference[0] = 0;
   PetscCall(PetscOptionsString("-csph_reference", "Exact or reference answer, passed to scripts/csph_error through run.json", "", sim->reference, sim->reference, sizeof(sim->reference), NULL));
   PetscCall(PetscSNPrintf(sim->outdir, sizeof(sim->outdir), "output/%s", sim->name));

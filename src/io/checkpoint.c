@@ -51,6 +51,10 @@ PetscErrorCode CsphCheckpointWrite(CsphSim *sim, const char *name)
   CsphH5Attr(file, "snapshots", H5T_NATIVE_LLONG, &snap);
   CsphH5Attr(file, "particles", H5T_NATIVE_LLONG, &N);
   {
+    long long ef = sim->energy;
+    CsphH5Attr(file, "energy_form", H5T_NATIVE_LLONG, &ef); /* what the state's energy slot holds */
+  }
+  {
     hsize_t d4 = 4, ds = (hsize_t)PetscMax(sim->snap, 1);
     hid_t   s4 = H5Screate_simple(1, &d4, NULL), a4 = H5Acreate2(file, "totals0", H5T_NATIVE_DOUBLE, s4, H5P_DEFAULT, H5P_DEFAULT);
     H5Awrite(a4, H5T_NATIVE_DOUBLE, tot);
@@ -127,6 +131,11 @@ PetscErrorCode CsphCheckpointRead(CsphSim *sim)
   ReadAttr(file, "t_out", H5T_NATIVE_DOUBLE, &sim->loop.t_out);
   ReadAttr(file, "t_checkpoint", H5T_NATIVE_DOUBLE, &sim->loop.t_ck);
   ReadAttr(file, "totals0", H5T_NATIVE_DOUBLE, tot);
+  {
+    long long ef = CSPH_ENERGY_TOTAL;
+    if (H5Aexists(file, "energy_form") > 0) ReadAttr(file, "energy_form", H5T_NATIVE_LLONG, &ef);
+    if (ef != sim->energy) CsphInputError(sim->comm, "-csph_restart: '%s' holds the %s energy, the options ask for -csph_energy %s", sim->restart, CsphEnergyNames[ef], CsphEnergyNames[sim->energy]);
+  }
   sim->loop.step = (PetscInt)step;
   sim->steps     = (PetscInt)step;
   sim->nglobal   = (PetscInt)N;

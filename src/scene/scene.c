@@ -254,7 +254,7 @@ PetscErrorCode CsphSceneGenerate(CsphSim *sim)
         s[CSPH_UX]     = ux;
         s[CSPH_UY]     = body->vel[1];
         s[CSPH_EPS]    = -PetscLogReal(rho / body->rho);
-        s[CSPH_E]      = e + 0.5 * (ux * ux + body->vel[1] * body->vel[1]);
+        s[CSPH_E]      = e + (sim->energy == CSPH_ENERGY_INTERNAL ? 0.0 : 0.5 * (ux * ux + body->vel[1] * body->vel[1]));
         mass[k]        = rho * A * (axi ? 2.0 * PETSC_PI * x : 1.0);
         rho0[k]        = body->rho;
         mat[k]         = body->material;

@@ -19,7 +19,11 @@ typedef struct {
   CsphPairFactorFn K;
   CsphRiemannFn    rs;
   CsphLimiterFn    lim;
-  PetscReal        shock_s; /* 0: acoustic impedance */
+  PetscBool        shock;   /* two-shock impedance (CsphShockImpedance) */
+  PetscReal        shock_s[CSPH_MAX_MATERIALS]; /* its slope s per material */
+  const PetscInt  *msrc;    /* mirror ghost -> its source (indices >= nreal) */
+  PetscInt         nreal;   /* owned + halo records; mirror ghosts follow */
+  PetscReal        qpeak;   /* q of the largest |W'| */
   /* floor of the contact pressure, -p_inf of the material (0 for a gas): in a strong rarefaction
      the acoustic P* goes negative, a tension a gas cannot carry, whose work drives e below 0 */
   PetscReal        pfloor[CSPH_MAX_MATERIALS];
@@ -30,6 +34,22 @@ static inline PetscReal GradW(const ForceCtx *ctx, PetscReal d, PetscReal hab)
   const PetscReal q  = d / hab;
   const PetscReal dw = CsphKerneldWq(ctx->kt, q);
   return ctx->sigma * dw / (hab * hab * hab); /* W'_ab / h_ab */
+}
+
+/* W'/h for the pair of a particle with its own mirror image (axis or wall). The bell-shaped
+   kernel's W' vanishes at q = 0, so the image's push and the compression it causes would fade
+   just as a particle closes on the wall, and a particle driven at the axis collapses onto r = 0
+   (Noh, axis inflow). For this pair |W'| is held at its maximum below the q where it peaks
+   (the Thomas & Couchman 1992 form, here only for the self-image): the wall acts on a particle
+   like a face, however close it comes. Other pairs, and so every lattice the scheme is
+   consistent on, keep the plain W' (a lattice particle is never closer than q = 2/3 to its
+   image: r = dx/2, h = 1.2 dx gives q = 0.83). */
+static inline PetscReal GradWPair(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscReal d, PetscReal hab)
+{
+  const PetscReal q = d / hab;
+  if (q < ctx->qpeak && ((b->src >= ctx->nreal && ctx->msrc[b->src] == a->src) || (a->src >= ctx->nreal && ctx->msrc[a->src] == b->src)))
+    return ctx->sigma * CsphKerneldWq(ctx->kt, ctx->qpeak) / (hab * hab * hab);
+  return GradW(ctx, d, hab);
 }
 
 /* K_a mixes the scheme's pair factor and the near-axis scheme with weight beta_a. */
@@ -47,13 +67,13 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, PetscReal dx, PetscRea
   const ForceCtx  *ctx = (const ForceCtx *)vctx;
   const CsphPart  *a = &ctx->ps[i], *b = &ctx->ps[j];
   CsphAcc         *fa = &ctx->acc[i], *fb = &ctx->acc[j];
-  const PetscReal  d = PetscSqrtReal(r2), ex = dx / d, ey = dy / d, gw = GradW(ctx, d, hab);
+  const PetscReal  d = PetscSqrtReal(r2), ex = dx / d, ey = dy / d, gw = GradWPair(ctx, a, b, d, hab);
   CsphContactState l, r;
   PetscReal        Ps, Us, ca, cb;
 
   l.P = a->P; l.Z = a->Z; l.U = -(a->u[0] * ex + a->u[1] * ey);
   r.P = b->P; r.Z = b->Z; r.U = -(b->u[0] * ex + b->u[1] * ey);
-  if (ctx->shock_s > 0) CsphShockImpedance(&l, &r, a->rho, b->rho, ctx->shock_s);
+  if (ctx->shock) CsphShockImpedance(&l, &r, a->rho, b->rho, ctx->shock_s[a->mat], ctx->shock_s[b->mat]);
   if (ctx->rs) ctx->rs(&l, &r, &Ps, &Us);
   else CsphRiemannAcoustic(&l, &r, &Ps, &Us);
   Ps = PetscMax(Ps, PetscMax(ctx->pfloor[a->mat], ctx->pfloor[b->mat]));
@@ -73,7 +93,7 @@ static inline void PairGeneral(PetscInt i, PetscInt j, PetscReal dx, PetscReal d
 {
   const CsphPart *a = &ctx->ps[i], *b = &ctx->ps[j];
   CsphAcc        *fa = &ctx->acc[i], *fb = &ctx->acc[j];
-  const PetscReal d = PetscSqrtReal(r2), ex = dx / d, ey = dy / d, gw = GradW(ctx, d, hab);
+  const PetscReal d = PetscSqrtReal(r2), ex = dx / d, ey = dy / d, gw = GradWPair(ctx, a, b, d, hab);
   PetscReal       ql[CSPH_NQ] = {a->rho, a->P, a->u[0], a->u[1]}, qr[CSPH_NQ] = {b->rho, b->P, b->u[0], b->u[1]};
   PetscReal       n[2] = {-ex, -ey}, ca, cb, Ps, Us;
 
@@ -102,7 +122,7 @@ static inline void PairGeneral(PetscInt i, PetscInt j, PetscReal dx, PetscReal d
   PetscReal        Zl = ql[CSPH_Q_RHO] * a->Z / a->rho, Zr = qr[CSPH_Q_RHO] * b->Z / b->rho;
   CsphContactState l = {ql[CSPH_Q_P], ql[CSPH_Q_UX] * n[0] + ql[CSPH_Q_UY] * n[1], Zl};
   CsphContactState r = {qr[CSPH_Q_P], qr[CSPH_Q_UX] * n[0] + qr[CSPH_Q_UY] * n[1], Zr};
-  if (ctx->shock_s > 0) CsphShockImpedance(&l, &r, ql[CSPH_Q_RHO], qr[CSPH_Q_RHO], ctx->shock_s);
+  if (ctx->shock) CsphShockImpedance(&l, &r, ql[CSPH_Q_RHO], qr[CSPH_Q_RHO], ctx->shock_s[a->mat], ctx->shock_s[b->mat]);
   if (ctx->rs) ctx->rs(&l, &r, &Ps, &Us);
   else CsphRiemannAcoustic(&l, &r, &Ps, &Us);
   Ps = PetscMax(Ps, PetscMax(ctx->pfloor[a->mat], ctx->pfloor[b->mat]));
@@ -158,8 +178,12 @@ PetscErrorCode CsphPairLoop(CsphSim *sim)
   PetscCall(PetscArrayzero(w->acc, w->nall));
   ctx.ps = w->ps; ctx.gs = w->gs; ctx.acc = w->acc; ctx.kt = sim->kernel.type; ctx.sigma = sim->kernel.sigma;
   ctx.K = sim->pair.K; ctx.lim = sim->limiter.f;
-  ctx.shock_s = sim->riemann.shock ? sim->shock_s : 0.0;
-  for (PetscInt m = 0; m < sim->scene.nmat; m++) ctx.pfloor[m] = -sim->scene.mat[m].pinf;
+  ctx.msrc = w->msrc; ctx.nreal = w->nown + w->nhalo; ctx.qpeak = CsphKernelQPeak(sim->kernel.type);
+  ctx.shock = sim->riemann.shock;
+  for (PetscInt m = 0; m < sim->scene.nmat; m++) {
+    ctx.pfloor[m]  = -sim->scene.mat[m].pinf;
+    ctx.shock_s[m] = sim->shock_s > 0 ? sim->shock_s : 0.5 * (sim->scene.mat[m].gamma + 1.0);
+  }
   /* the acoustic solver is inlined; other registered solvers go through their pointer */
   ctx.rs = (!strcmp(sim->riemann.name, "acoustic") || !strcmp(sim->riemann.name, "shock")) ? NULL : sim->riemann.solve;
   if (sim->reconstruction == CSPH_RECON_MUSCL && sim->correction == CSPH_CORR_KGC) CsphCellWalk(&w->cl, w->ps, w->nown, PairMusclKgc, &ctx);
