@@ -11,6 +11,8 @@ reference_profile  evaluate a parsed reference at given positions and time.
 
 Run as a script for a self-check.
 """
+import glob
+import h5py
 import hashlib
 import os
 import sys
@@ -421,3 +423,31 @@ def _selfcheck():
 if __name__ == "__main__":
     _selfcheck()
     sys.exit(0)
+
+
+def shock_position_error(outdir, run, cache):
+    """|x_shock(run) - x_shock(exact)|: the exact shock is the largest pressure jump of the
+    reference profile (contacts carry none); the run's is where its pressure crosses the mid
+    value of that jump, nearest to the exact position."""
+    ref = run.get("reference", "")
+    if not ref:
+        return float("nan")
+    kind, prm = parse_reference(ref)
+    snap = sorted(glob.glob(os.path.join(outdir, "snap_*.h5")))[-1]
+    with h5py.File(snap) as f:
+        t, x, p = float(f.attrs["time"]), f["position"][:, 0], f["pressure"][()]
+    lo, hi = prm.get("xmin", x.min()), prm.get("xmax", x.max())
+    xs = np.linspace(max(lo, 0 if kind in ("noh", "sedov", "radial") else lo), hi, 20001)
+    _, _, pr = reference_profile(kind, prm, xs, t, cache)
+    jump = np.abs(np.diff(pr))
+    k = int(np.argmax(jump))
+    if jump[k] < 1e-3 * max(np.max(np.abs(pr)), 1e-300):
+        return float("nan")  # no shock (e.g. the 123 problem)
+    xs_exact, pmid = 0.5 * (xs[k] + xs[k + 1]), 0.5 * (pr[k] + pr[k + 1])
+    o = np.argsort(x)
+    xo, po = x[o], p[o]
+    cross = np.where(np.diff(np.sign(po - pmid)) != 0)[0]
+    if len(cross) == 0:
+        return float("inf")
+    xc = 0.5 * (xo[cross] + xo[cross + 1])
+    return float(np.min(np.abs(xc - xs_exact)))

@@ -26,7 +26,12 @@ CASES = {
     "toro123_full": ([], 2.918e-02, None),
     # stiffened-gas water against air (no reconstruction across the interface)
     "water_air": (["-csph_dx", "0.005"], 7.032e+00, None),
+    # cold implosion onto the axis: first order with the two-shock impedance (the variant that
+    # finishes: docs/stability/report-reduced.md); the axis zone and the internal-energy state
+    # make the energy drift non-zero (measured 2.57e-3), bounded below like the errors
+    "noh_cylindrical": (["-csph_reconstruction", "none", "-csph_correction", "none", "-csph_dx", "0.01"], 4.010e+00, 3.038e-02),
 }
+DRIFT = {"noh_cylindrical": 2.57e-3}  # measured; every other case is planar: round-off
 extra, l1_meas, shock_meas = CASES[case]
 case = case.replace("_full", "")
 out = os.path.join(build, "test-output", "extreme", sys.argv[2])
@@ -44,11 +49,17 @@ import numpy as np
 rmin = min(float(np.min(h5py.File(s)["density"][()])) for s in glob.glob(out + "/snap_*.h5"))
 emin = min(float(np.min(h5py.File(s)["internal_energy"][()])) for s in glob.glob(out + "/snap_*.h5"))
 print(f"min density {rmin:.3e}, min internal energy {emin:.3e}")
-ok = ok and rmin > 0 and emin >= 0 and abs(run["energy_drift"]) < 1e-12  # planar: exact up to round-off
+drift_bound = 1.3 * DRIFT[case] if case in DRIFT else 1e-12  # planar, total energy: exact up to round-off
+ok = ok and rmin > 0 and emin >= 0 and abs(run["energy_drift"]) < drift_bound
 e = subprocess.run(["/usr/bin/python3", os.path.join(root, "scripts", "csph_error"), out, "--csv"], capture_output=True, text=True)
 hdr, val = e.stdout.strip().splitlines()[-2:]
 l1 = float(dict(zip(hdr.split(","), val.split(",")))["L1_rho"])
 print(f"L1(rho) = {l1:.4e}" + (f" (measured {l1_meas:.3e}, bound {1.3 * l1_meas:.3e})" if l1_meas else ""))
 if l1_meas:
     ok = ok and l1 < 1.3 * l1_meas
+if shock_meas:
+    import csph_ref
+    se = csph_ref.shock_position_error(out, run, os.path.join(build, "test-output", ".reference_cache"))
+    print(f"shock position error {se:.4e} (measured {shock_meas:.3e}, bound {1.3 * shock_meas:.3e})")
+    ok = ok and se < 1.3 * shock_meas
 sys.exit(0 if ok else 1)
