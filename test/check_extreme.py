@@ -15,6 +15,9 @@ root = os.path.dirname(here)
 if len(sys.argv) != 3:
     sys.exit(__doc__)
 build, case = sys.argv[1], sys.argv[2]
+# measured at reduced size (docs/stability/report-reduced.md)
+NOH_L1, NOH_SHOCK, NOH_DRIFT = 2.1965e+00, 2.2176e-03, 2.0895e-03
+SEDOV_L1, SEDOV_SHOCK, SEDOV_DRIFT = 6.6552e-02, 5.6030e-03, 4.7034e-03
 # case: (options at reduced size, measured L1(rho), measured shock error)
 CASES = {
     # strong shock: the acoustic impedance lets the rarefaction tail go negative, the shock
@@ -26,12 +29,14 @@ CASES = {
     "toro123_full": ([], 2.918e-02, None),
     # stiffened-gas water against air (no reconstruction across the interface)
     "water_air": (["-csph_dx", "0.005"], 7.032e+00, None),
-    # cold implosion onto the axis: first order with the two-shock impedance (the variant that
-    # finishes: docs/stability/report-reduced.md); the axis zone and the internal-energy state
-    # make the energy drift non-zero (measured 2.57e-3), bounded below like the errors
-    "noh_cylindrical": (["-csph_reconstruction", "none", "-csph_correction", "none", "-csph_dx", "0.01"], 4.010e+00, 3.038e-02),
+    # cold implosion onto the axis with the default MUSCL + correction and the two-shock impedance
+    # of the case file; the axis zone and the internal-energy state make the energy drift non-zero,
+    # bounded from the measurement like the errors
+    "noh_cylindrical": (["-csph_dx", "0.01"], NOH_L1, NOH_SHOCK),
+    # cylindrical blast (energy in the particles nearest the axis), same variant
+    "sedov_cylindrical": (["-csph_dx", "0.01"], SEDOV_L1, SEDOV_SHOCK),
 }
-DRIFT = {"noh_cylindrical": 2.57e-3}  # measured; every other case is planar: round-off
+DRIFT = {"noh_cylindrical": NOH_DRIFT, "sedov_cylindrical": SEDOV_DRIFT}  # measured; every other case is planar: round-off
 extra, l1_meas, shock_meas = CASES[case]
 case = case.replace("_full", "")
 out = os.path.join(build, "test-output", "extreme", sys.argv[2])

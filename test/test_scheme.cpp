@@ -237,3 +237,24 @@ TEST_CASE("internal-energy form and two-shock solver keep the pair exchange cons
     CsphSimDestroy(&sim);
   }
 }
+
+TEST_CASE("a cold gas in uniform motion keeps its density and velocity in every variant", "[uniform][cold]")
+{
+  // Z = 0 on both sides (e = 0, P = 0): the contact moves with the mean velocity. The corrected
+  // strain (eq. 15) once used a zero contact velocity there, compressing Noh's inflow to 17x
+  // instead of 1 + t/r; the rates must vanish to round-off (scaled by h / |U|)
+  for (const char *variant : kVariants)
+  for (const char *riemann : {" -csph_riemann acoustic", " -csph_riemann shock"}) {
+    std::string opts = std::string(kGas) + variant + riemann + " -csph_geometry planar -csph_dx 0.01 -csph_domain 0,0.2,0,0.2 -csph_bc_xlo periodic -csph_bc_xhi periodic"
+                       " -csph_bc_ylo periodic -csph_bc_yhi periodic -csph_nbodies 1 -csph_body0_box 0,0.2,0,0.2 -csph_body0_rho 1 -csph_body0_e 0 -csph_body0_velocity 0.3,-0.2";
+    CsphSim *sim = MakeSim(opts);
+    REQUIRE(sim);
+    auto   f   = Rhs(sim);
+    double big = 0;
+    for (PetscInt i = 0; i < sim->w.nown; i++)
+      for (int c : {CSPH_UX, CSPH_UY, CSPH_EPS, CSPH_E}) big = std::fmax(big, std::fabs(f[i * CSPH_NSTATE + c]) * sim->w.pu[i].h / 0.36);
+    INFO(variant << riemann);
+    CHECK(GlobalMax(big) < 1e-12);
+    CsphSimDestroy(&sim);
+  }
+}

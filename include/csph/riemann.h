@@ -36,13 +36,16 @@ typedef struct {
 static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, PetscReal rhol, PetscReal rhor, PetscReal sl, PetscReal sr)
 {
   const PetscReal Zl = l->Z, Zr = r->Z, al = rhol * sl, ar = rhor * sr;
-  PetscReal       u = Zl + Zr > 0 ? (l->U * Zl + r->U * Zr + (l->P - r->P)) / (Zl + Zr) : 0.5 * (l->U + r->U);
-  for (int it = 0; it < 20; it++) {
+  /* from the mean velocity: F is piecewise quadratic in u, so Newton is exact in one step on a
+     linear (acoustic) piece; the acoustic guess itself is useless when both Z are near zero */
+  PetscReal u = 0.5 * (l->U + r->U);
+  for (int it = 0; it < 30; it++) {
     const PetscReal wl = l->U - u, wr = u - r->U, pl = PetscMax(wl, 0), pr = PetscMax(wr, 0);
     const PetscReal F  = l->P + (Zl + al * pl) * wl - r->P - (Zr + ar * pr) * wr;
     const PetscReal dF = Zl + 2 * al * pl + Zr + 2 * ar * pr; /* -F'(u) */
-    if (!(dF > 0)) break;
+    if (!(dF > 1e-200)) break;
     const PetscReal du = F / dF;
+    if (PetscIsInfOrNanReal(u + du)) break;
     u += du;
     if (PetscAbsReal(du) <= 1e-13 * (PetscAbsReal(l->U) + PetscAbsReal(r->U) + PetscAbsReal(u)) + 1e-300) break;
   }
@@ -55,7 +58,9 @@ static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, 
    P* = (P_r Z_l + P_l Z_r - Z_l Z_r (U_r - U_l))/(Z_l + Z_r). */
 static inline void CsphRiemannAcoustic(const CsphContactState *l, const CsphContactState *r, PetscReal *Pstar, PetscReal *Ustar)
 {
-  if (!(l->Z + r->Z > 0)) { /* both sides cold (c = 0, e.g. Noh's initial state): no wave */
+  /* both sides cold (c = 0, e.g. Noh's initial state): no wave. The bound is far below any
+     impedance in any unit system and keeps 1/(Z_l + Z_r) finite for denormal sums */
+  if (!(l->Z + r->Z > 1e-200)) {
     *Ustar = 0.5 * (l->U + r->U);
     *Pstar = 0.5 * (l->P + r->P);
     return;

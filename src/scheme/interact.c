@@ -44,11 +44,14 @@ static inline PetscReal GradW(const ForceCtx *ctx, PetscReal d, PetscReal hab)
    like a face, however close it comes. Other pairs, and so every lattice the scheme is
    consistent on, keep the plain W' (a lattice particle is never closer than q = 2/3 to its
    image: r = dx/2, h = 1.2 dx gives q = 0.83). */
-static inline PetscReal GradWPair(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscReal d, PetscReal hab)
+static inline PetscBool SelfImage(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b)
+{
+  return (PetscBool)((b->src >= ctx->nreal && ctx->msrc[b->src] == a->src) || (a->src >= ctx->nreal && ctx->msrc[a->src] == b->src));
+}
+static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal d, PetscReal hab)
 {
   const PetscReal q = d / hab;
-  if (q < ctx->qpeak && ((b->src >= ctx->nreal && ctx->msrc[b->src] == a->src) || (a->src >= ctx->nreal && ctx->msrc[a->src] == b->src)))
-    return ctx->sigma * CsphKerneldWq(ctx->kt, ctx->qpeak) / (hab * hab * hab);
+  if (self && q < ctx->qpeak) return ctx->sigma * CsphKerneldWq(ctx->kt, ctx->qpeak) / (hab * hab * hab);
   return GradW(ctx, d, hab);
 }
 
@@ -67,7 +70,7 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, PetscReal dx, PetscRea
   const ForceCtx  *ctx = (const ForceCtx *)vctx;
   const CsphPart  *a = &ctx->ps[i], *b = &ctx->ps[j];
   CsphAcc         *fa = &ctx->acc[i], *fb = &ctx->acc[j];
-  const PetscReal  d = PetscSqrtReal(r2), ex = dx / d, ey = dy / d, gw = GradWPair(ctx, a, b, d, hab);
+  const PetscReal  d = PetscSqrtReal(r2), ex = dx / d, ey = dy / d, gw = GradWPair(ctx, SelfImage(ctx, a, b), d, hab);
   CsphContactState l, r;
   PetscReal        Ps, Us, ca, cb;
 
@@ -87,26 +90,54 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, PetscReal dx, PetscRea
   fb->dE -= tb * Us;
 }
 
+/* Contact solution of states ql, qr (rho, P, U^x, U^y) projected on n, floored at -p_inf. */
+static inline void Contact(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, const PetscReal *ql, const PetscReal *qr, const PetscReal n[2], CsphContactState *l, CsphContactState *r, PetscReal *Ps, PetscReal *Us)
+{
+  l->P = ql[CSPH_Q_P]; l->U = ql[CSPH_Q_UX] * n[0] + ql[CSPH_Q_UY] * n[1]; l->Z = ql[CSPH_Q_RHO] * a->Z / a->rho;
+  r->P = qr[CSPH_Q_P]; r->U = qr[CSPH_Q_UX] * n[0] + qr[CSPH_Q_UY] * n[1]; r->Z = qr[CSPH_Q_RHO] * b->Z / b->rho;
+  if (ctx->shock) CsphShockImpedance(l, r, ql[CSPH_Q_RHO], qr[CSPH_Q_RHO], ctx->shock_s[a->mat], ctx->shock_s[b->mat]);
+  if (ctx->rs) ctx->rs(l, r, Ps, Us);
+  else CsphRiemannAcoustic(l, r, Ps, Us);
+  *Ps = PetscMax(*Ps, PetscMax(ctx->pfloor[a->mat], ctx->pfloor[b->mat]));
+}
+
 /* MUSCL and/or correction (eqs. 15-17). muscl, kgc are compile-time constants at the call
    sites below, so each variant compiles to its own loop. */
 static inline void PairGeneral(PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal hab, const ForceCtx *ctx, PetscBool muscl, PetscBool kgc)
 {
   const CsphPart *a = &ctx->ps[i], *b = &ctx->ps[j];
   CsphAcc        *fa = &ctx->acc[i], *fb = &ctx->acc[j];
-  const PetscReal d = PetscSqrtReal(r2), ex = dx / d, ey = dy / d, gw = GradWPair(ctx, a, b, d, hab);
+  const PetscBool self = SelfImage(ctx, a, b);
+  const PetscReal d = PetscSqrtReal(r2), ex = dx / d, ey = dy / d, gw = GradWPair(ctx, self, d, hab);
   PetscReal       ql[CSPH_NQ] = {a->rho, a->P, a->u[0], a->u[1]}, qr[CSPH_NQ] = {b->rho, b->P, b->u[0], b->u[1]};
   PetscReal       n[2] = {-ex, -ey}, ca, cb, Ps, Us;
 
   /* no reconstruction across a material interface: the two sides' states belong to different
-     equations of state (multi-material Godunov practice); such pairs stay first order */
-  if (muscl && a->mat == b->mat) {
+     equations of state (multi-material Godunov practice); such pairs stay first order. Nor for
+     a particle and its own mirror image: that pair is the wall's Riemann problem, and by the
+     mirror symmetry the reconstructed normal velocities meet at 0 on the wall, which would take
+     away the wall's reaction (Noh: the particle at the axis is not stopped, overheats and throws
+     out its neighbour); the first-order pair is the reflecting-wall Godunov condition */
+  if (muscl && a->mat == b->mat && !self) {
     /* limited states at the pair midpoint: q_l = q_a + lim(grad q_a . (x_b - x_a), q_b - q_a)/2 */
     const CsphGrad *ga = &ctx->gs[i], *gb = &ctx->gs[j];
     PetscReal       l2[CSPH_NQ], r2s[CSPH_NQ];
     for (int k = 0; k < CSPH_NQ; k++) {
-      const PetscReal D = qr[k] - ql[k];
-      l2[k]             = ql[k] + 0.5 * ctx->lim(-(ga->g[k][0] * dx + ga->g[k][1] * dy), D);
-      r2s[k]            = qr[k] - 0.5 * ctx->lim(-(gb->g[k][0] * dx + gb->g[k][1] * dy), D);
+      const PetscReal D  = qr[k] - ql[k];
+      PetscReal       dl = 0.5 * ctx->lim(-(ga->g[k][0] * dx + ga->g[k][1] * dy), D);
+      PetscReal       dr = 0.5 * ctx->lim(-(gb->g[k][0] * dx + gb->g[k][1] * dy), D);
+      /* each limited half-increment may reach up to the other particle's value, so together they
+         can cross and reverse the pair's jump (seen at the foot of the Sedov shock: a cold
+         particle reconstructed to P = 0.2, its hot neighbour to 0.008; the contact then expands
+         the cold particle it compresses and drives e < 0). Scaled back so the two states meet at
+         most: for a linear field dl = dr = D/2 and nothing changes. */
+      if (PetscAbsReal(dl + dr) > PetscAbsReal(D)) {
+        const PetscReal f = D / (dl + dr);
+        dl *= f;
+        dr *= f;
+      }
+      l2[k]  = ql[k] + dl;
+      r2s[k] = qr[k] - dr;
     }
     /* positivity: a pair whose reconstructed density or pressure is not positive stays first order */
     if (l2[CSPH_Q_RHO] > 0 && r2s[CSPH_Q_RHO] > 0 && l2[CSPH_Q_P] > 0 && r2s[CSPH_Q_P] > 0)
@@ -119,13 +150,8 @@ static inline void PairGeneral(PetscInt i, PetscInt j, PetscReal dx, PetscReal d
     n[0] = -(L0 * ex + L1 * ey);
     n[1] = -(L1 * ex + L2 * ey);
   }
-  PetscReal        Zl = ql[CSPH_Q_RHO] * a->Z / a->rho, Zr = qr[CSPH_Q_RHO] * b->Z / b->rho;
-  CsphContactState l = {ql[CSPH_Q_P], ql[CSPH_Q_UX] * n[0] + ql[CSPH_Q_UY] * n[1], Zl};
-  CsphContactState r = {qr[CSPH_Q_P], qr[CSPH_Q_UX] * n[0] + qr[CSPH_Q_UY] * n[1], Zr};
-  if (ctx->shock) CsphShockImpedance(&l, &r, ql[CSPH_Q_RHO], qr[CSPH_Q_RHO], ctx->shock_s[a->mat], ctx->shock_s[b->mat]);
-  if (ctx->rs) ctx->rs(&l, &r, &Ps, &Us);
-  else CsphRiemannAcoustic(&l, &r, &Ps, &Us);
-  Ps = PetscMax(Ps, PetscMax(ctx->pfloor[a->mat], ctx->pfloor[b->mat]));
+  CsphContactState l, r;
+  Contact(ctx, a, b, ql, qr, n, &l, &r, &Ps, &Us);
   PairFactors(ctx, a, b, gw, &ca, &cb);
   /* momentum and energy (eqs. 16-17): exact pair exchange of P~* along n and P~* U~* */
   const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps;
@@ -136,13 +162,15 @@ static inline void PairGeneral(PetscInt i, PetscInt j, PetscReal dx, PetscReal d
   if (kgc) {
     /* strain (eq. 15): each side projects with its own L^-1 */
     const PetscReal *La = ctx->gs[i].Li, *Lb = ctx->gs[j].Li;
-    Zl = l.Z; Zr = r.Z; /* the impedances the contact solution used */
-    const PetscReal iz = Zl + Zr > 0 ? 1.0 / (Zl + Zr) : 0.0;
+    const PetscReal  Zl = l.Z, Zr = r.Z; /* the impedances the contact solution used */
+    const PetscReal iz = Zl + Zr > 1e-200 ? 1.0 / (Zl + Zr) : 0.0; /* as CsphRiemannAcoustic */
     const PetscReal  na[2] = {-(La[0] * ex + La[1] * ey), -(La[1] * ex + La[2] * ey)};
     const PetscReal  nb[2] = {Lb[0] * ex + Lb[1] * ey, Lb[1] * ex + Lb[2] * ey};
     const PetscReal  ula = ql[CSPH_Q_UX] * na[0] + ql[CSPH_Q_UY] * na[1], ura = qr[CSPH_Q_UX] * na[0] + qr[CSPH_Q_UY] * na[1];
     const PetscReal  ulb = qr[CSPH_Q_UX] * nb[0] + qr[CSPH_Q_UY] * nb[1], urb = ql[CSPH_Q_UX] * nb[0] + ql[CSPH_Q_UY] * nb[1];
-    const PetscReal  Ua = (ula * Zl + ura * Zr + (l.P - r.P)) * iz, Ub = (ulb * Zr + urb * Zl + (r.P - l.P)) * iz;
+    /* both sides cold (Z = 0): the contact moves with the mean, as in CsphRiemannAcoustic */
+    const PetscReal  Ua = iz > 0 ? (ula * Zl + ura * Zr + (l.P - r.P)) * iz : 0.5 * (ula + ura);
+    const PetscReal  Ub = iz > 0 ? (ulb * Zr + urb * Zl + (r.P - l.P)) * iz : 0.5 * (ulb + urb);
     fa->deps -= ca * (Ua - (a->u[0] * na[0] + a->u[1] * na[1]));
     fb->deps -= cb * (Ub - (b->u[0] * nb[0] + b->u[1] * nb[1]));
   } else {
