@@ -136,6 +136,19 @@ static inline void PairGeneral(PetscInt i, PetscInt j, PetscReal dx, PetscReal d
         dl *= f;
         dr *= f;
       }
+      /* pressure: each reconstructed P within [P/2, 2P] of its particle's own (P + p_inf for a
+         stiffened gas). MUSCL is a second-order correction of smooth fields, where half a pair
+         distance never changes P by a factor 2; at a strong jump the SPH gradient of the
+         particle on the low side is set by the other side, and unbounded it hands that particle
+         the other side's pressure, whose work it cannot pay (LeBlanc: the first particle of
+         the 1e-3 gas reconstructed to 3e8 times its pressure, thrown out and e < 0 at step 2).
+         Measured alternatives (docs/method-notes.md 7b): bounding the density as well breaks
+         Sedov; no bound breaks LeBlanc. */
+      if (k == CSPH_Q_P) {
+        const PetscReal pa = ql[k] - ctx->pfloor[a->mat], pb = qr[k] - ctx->pfloor[a->mat];
+        dl = PetscMax(PetscMin(dl, pa), -0.5 * pa);
+        dr = PetscMin(PetscMax(dr, -pb), 0.5 * pb);
+      }
       l2[k]  = ql[k] + dl;
       r2s[k] = qr[k] - dr;
     }
