@@ -54,6 +54,6 @@ add_test(NAME failure_cfl5 COMMAND ${SRC}/test/check_failure.sh $<TARGET_FILE:cs
 set_tests_properties(failure_cfl5 PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 
 # reduced-size extreme cases that the code survives (the full suite: scripts/stability_report)
-foreach(case toro3 toro123 toro123_full water_air noh_cylindrical sedov_cylindrical leblanc)
+foreach(case toro3 toro123 toro123_full water_air noh_cylindrical sedov_cylindrical leblanc axis_inflow)
   add_test(NAME extreme_${case} COMMAND ${PY} ${SRC}/test/check_extreme.py ${CMAKE_BINARY_DIR} ${case})
 endforeach()

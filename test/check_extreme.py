@@ -17,8 +17,10 @@ if len(sys.argv) != 3:
 build, case = sys.argv[1], sys.argv[2]
 # measured at reduced size (docs/stability/report-reduced.md). The pressure bound of the MUSCL
 # states, which LeBlanc needs, raised Noh's L1 from 2.20 and Sedov's from 6.66e-2 (and their shock
-# errors from 2.2e-3, 5.6e-3): these are the figures with it
-NOH_L1, NOH_SHOCK, NOH_DRIFT = 2.8813e+00, 2.1588e-03, 2.0512e-03
+# errors from 2.2e-3, 5.6e-3): these are the figures with it (Noh's after the 1/q self-image
+# gradient too, which lowered it from 2.88)
+AXIS_L1, AXIS_SHOCK, AXIS_DRIFT = 3.3879e+00, 6.0974e-04, 3.1324e-04
+NOH_L1, NOH_SHOCK, NOH_DRIFT = 2.5548e+00, 7.0429e-04, 1.2695e-03
 SEDOV_L1, SEDOV_SHOCK, SEDOV_DRIFT = 9.6420e-02, 1.2787e-02, 5.2447e-02
 LEBLANC_L1, LEBLANC_SHOCK, LEBLANC_DRIFT = 2.7879e-02, 1.8086e-01, 4.9562e-05
 # case: (options at reduced size, measured L1(rho), measured shock error)
@@ -38,10 +40,12 @@ CASES = {
     "noh_cylindrical": (["-csph_dx", "0.01"], NOH_L1, NOH_SHOCK),
     # cylindrical blast (energy in the particles nearest the axis), same variant
     "sedov_cylindrical": (["-csph_dx", "0.01"], SEDOV_L1, SEDOV_SHOCK),
+    # hex rows from r = dx/4 with a Mach 77 inflow onto the axis (needs the 1/q self-image gradient)
+    "axis_inflow": (["-csph_dx", "0.01"], AXIS_L1, AXIS_SHOCK),
     # 1e3 density and 1e9 pressure ratio (default variant; the case's spacings and h cap doubled)
     "leblanc": (["-csph_dx", "0.02", "-csph_body1_dx", "0.04", "-csph_h_max", "0.1"], LEBLANC_L1, LEBLANC_SHOCK),
 }
-DRIFT = {"noh_cylindrical": NOH_DRIFT, "sedov_cylindrical": SEDOV_DRIFT, "leblanc": LEBLANC_DRIFT}  # measured; every other case is planar: round-off
+DRIFT = {"axis_inflow": AXIS_DRIFT, "noh_cylindrical": NOH_DRIFT, "sedov_cylindrical": SEDOV_DRIFT, "leblanc": LEBLANC_DRIFT}  # measured; every other case is planar: round-off
 extra, l1_meas, shock_meas = CASES[case]
 case = case.replace("_full", "")
 out = os.path.join(build, "test-output", "extreme", sys.argv[2])

@@ -39,11 +39,13 @@ static inline PetscReal GradW(const ForceCtx *ctx, PetscReal d, PetscReal hab)
 /* W'/h for the pair of a particle with its own mirror image (axis or wall). The bell-shaped
    kernel's W' vanishes at q = 0, so the image's push and the compression it causes would fade
    just as a particle closes on the wall, and a particle driven at the axis collapses onto r = 0
-   (Noh, axis inflow). For this pair |W'| is held at its maximum below the q where it peaks
-   (the Thomas & Couchman 1992 form, here only for the self-image): the wall acts on a particle
-   like a face, however close it comes. Other pairs, and so every lattice the scheme is
-   consistent on, keep the plain W' (a lattice particle is never closer than q = 2/3 to its
-   image: r = dx/2, h = 1.2 dx gives q = 0.83). */
+   (Noh, axis inflow). Below the q of the largest |W'| this pair's |W'| grows as q_peak/q: the
+   coupling to the image then scales like that of a finite-volume cell to its wall face,
+   1/(distance to the wall), continuous at q_peak, and the wall's push diverges as the particle
+   closes on it (the work to reach it, the integral of dr/r, is unbounded). Holding |W'| at its
+   peak instead (Thomas & Couchman 1992) still let the Mach 77 axis inflow reach r = 1e-13.
+   Other pairs, and every lattice the scheme is tested on, keep the plain W' (the first square
+   row sits at q = 0.83 from its image: r = dx/2, h = 1.2 dx). docs/method-notes.md 4. */
 static inline PetscBool SelfImage(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b)
 {
   return (PetscBool)((b->src >= ctx->nreal && ctx->msrc[b->src] == a->src) || (a->src >= ctx->nreal && ctx->msrc[a->src] == b->src));
@@ -51,7 +53,7 @@ static inline PetscBool SelfImage(const ForceCtx *ctx, const CsphPart *a, const 
 static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal d, PetscReal hab)
 {
   const PetscReal q = d / hab;
-  if (self && q < ctx->qpeak) return ctx->sigma * CsphKerneldWq(ctx->kt, ctx->qpeak) / (hab * hab * hab);
+  if (self && q < ctx->qpeak) return ctx->sigma * CsphKerneldWq(ctx->kt, ctx->qpeak) * (ctx->qpeak / q) / (hab * hab * hab);
   return GradW(ctx, d, hab);
 }
 
