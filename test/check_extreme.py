@@ -15,34 +15,37 @@ root = os.path.dirname(here)
 if len(sys.argv) != 3:
     sys.exit(__doc__)
 build, case = sys.argv[1], sys.argv[2]
-# measured at reduced size (docs/stability/report-reduced.md). The pressure bound of the MUSCL
+# measured at reduced size (docs/stability/report-reduced.md: spacings and h_max doubled, 1 rank;
+# the results are the same on 2). Sedov loses 15 % of its energy at this size (6.5 % at full size):
+# the near-axis zone, where the blast starts, does not conserve energy. The pressure bound of the MUSCL
 # states, which LeBlanc needs, raised Noh's L1 from 2.20 and Sedov's from 6.66e-2 (and their shock
 # errors from 2.2e-3, 5.6e-3): these are the figures with it (Noh's after the 1/q self-image
 # gradient too, which lowered it from 2.88)
-AXIS_L1, AXIS_SHOCK, AXIS_DRIFT = 3.3879e+00, 6.0974e-04, 3.1324e-04
-NOH_L1, NOH_SHOCK, NOH_DRIFT = 2.5548e+00, 7.0429e-04, 1.2695e-03
-SEDOV_L1, SEDOV_SHOCK, SEDOV_DRIFT = 9.6420e-02, 1.2787e-02, 5.2447e-02
-LEBLANC_L1, LEBLANC_SHOCK, LEBLANC_DRIFT = 2.7879e-02, 1.8086e-01, 4.9562e-05
+AXIS_L1, AXIS_SHOCK, AXIS_DRIFT = 3.388e+00, 6.114e-04, 3.13e-04
+NOH_L1, NOH_SHOCK, NOH_DRIFT = 2.555e+00, 7.043e-04, 1.27e-03
+SEDOV_L1, SEDOV_SHOCK, SEDOV_DRIFT = 1.246e-01, 2.249e-02, 1.50e-01
+LEBLANC_L1, LEBLANC_SHOCK, LEBLANC_DRIFT = 4.108e-02, 2.418e-01, 1.26e-03
 # case: (options at reduced size, measured L1(rho), measured shock error)
 CASES = {
     # strong shock: the acoustic impedance lets the rarefaction tail go negative, the shock
     # impedance holds (before/after in docs/stability/report-reduced.md)
-    "toro3": (["-csph_riemann", "shock", "-csph_dx", "0.005"], 1.771e-01, 1.914e-04),
+    "toro3": (["-csph_riemann", "shock", "-csph_dx", "0.005"], 1.711e-01, 7.671e-06),
     # two rarefactions into near-vacuum (the default MUSCL + correction); at full size it failed
     # (negative e at step 340) until the contact pressure was floored at -p_inf (0 for a gas)
-    "toro123": (["-csph_dx", "0.005"], 7.162e-02, None),
-    "toro123_full": ([], 2.918e-02, None),
+    "toro123": (["-csph_dx", "0.005", "-csph_h_max", "0.02"], 3.896e-02, None),
+    "toro123_full": ([], 2.885e-02, None),
     # stiffened-gas water against air (no reconstruction across the interface)
-    "water_air": (["-csph_dx", "0.005"], 7.032e+00, None),
+    "water_air": (["-csph_dx", "0.005"], 7.850e+00, None),
     # cold implosion onto the axis with the default MUSCL + correction and the two-shock impedance
     # of the case file; the axis zone and the internal-energy state make the energy drift non-zero,
     # bounded from the measurement like the errors
-    "noh_cylindrical": (["-csph_dx", "0.01"], NOH_L1, NOH_SHOCK),
+    "noh_cylindrical": (["-csph_dx", "0.01", "-csph_h_max", "0.04"], NOH_L1, NOH_SHOCK),
     # cylindrical blast (energy in the particles nearest the axis), same variant
-    "sedov_cylindrical": (["-csph_dx", "0.01"], SEDOV_L1, SEDOV_SHOCK),
+    "sedov_cylindrical": (["-csph_dx", "0.01", "-csph_h_max", "0.04"], SEDOV_L1, SEDOV_SHOCK),
     # hex rows from r = dx/4 with a Mach 77 inflow onto the axis (needs the 1/q self-image gradient)
-    "axis_inflow": (["-csph_dx", "0.01"], AXIS_L1, AXIS_SHOCK),
-    # 1e3 density and 1e9 pressure ratio (default variant; the case's spacings and h cap doubled)
+    "axis_inflow": (["-csph_dx", "0.01", "-csph_h_max", "0.04"], AXIS_L1, AXIS_SHOCK),
+    # 1e3 density and 1e9 pressure ratio (the case's variant: MUSCL + correction, two-shock
+    # impedance; its spacings and h cap doubled)
     "leblanc": (["-csph_dx", "0.02", "-csph_body1_dx", "0.04", "-csph_h_max", "0.1"], LEBLANC_L1, LEBLANC_SHOCK),
 }
 DRIFT = {"axis_inflow": AXIS_DRIFT, "noh_cylindrical": NOH_DRIFT, "sedov_cylindrical": SEDOV_DRIFT, "leblanc": LEBLANC_DRIFT}  # measured; every other case is planar: round-off

@@ -201,7 +201,7 @@ TEST_CASE("total z-momentum and energy stay conserved over TS steps", "[conserva
 TEST_CASE("internal-energy form and two-shock solver keep the pair exchange conservative per RHS", "[conservation][energy]")
 {
   // -csph_energy internal evolves e with de = dE - U.dU: sum m (de + U.dU) is the total-energy
-  // balance and must vanish to round-off like the total form's sum m dE (docs/method-notes.md 8)
+  // balance and must vanish to round-off like the total form's sum m dE (docs/method-notes.md 9)
   for (const char *variant : kVariants)
   for (const char *extra : {" -csph_energy internal", " -csph_energy internal -csph_riemann shock", " -csph_riemann shock"}) {
     CsphSim *sim = MakeSim(Blob("axisymmetric", "harmonic") + variant + extra);

@@ -66,6 +66,16 @@ static inline void PairFactors(const ForceCtx *ctx, const CsphPart *a, const Csp
   *cb                = a->V * Kb * gw;
 }
 
+/* The contact solution (P*, U*) of the projected states l, r with densities rhol, rhor; the
+   shock impedance first if asked for; P* floored at -p_inf. */
+static inline void Solve(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscReal rhol, PetscReal rhor, CsphContactState *l, CsphContactState *r, PetscReal *Ps, PetscReal *Us)
+{
+  if (ctx->shock) CsphShockImpedance(l, r, rhol, rhor, ctx->shock_s[a->mat], ctx->shock_s[b->mat]);
+  if (ctx->rs) ctx->rs(l, r, Ps, Us);
+  else CsphRiemannAcoustic(l, r, Ps, Us);
+  *Ps = PetscMax(*Ps, PetscMax(ctx->pfloor[a->mat], ctx->pfloor[b->mat]));
+}
+
 /* First order (eqs. 12-14): particle values are the contact states. */
 static inline void PairFirstOrder(PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal hab, void *vctx)
 {
@@ -78,10 +88,7 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, PetscReal dx, PetscRea
 
   l.P = a->P; l.Z = a->Z; l.U = -(a->u[0] * ex + a->u[1] * ey);
   r.P = b->P; r.Z = b->Z; r.U = -(b->u[0] * ex + b->u[1] * ey);
-  if (ctx->shock) CsphShockImpedance(&l, &r, a->rho, b->rho, ctx->shock_s[a->mat], ctx->shock_s[b->mat]);
-  if (ctx->rs) ctx->rs(&l, &r, &Ps, &Us);
-  else CsphRiemannAcoustic(&l, &r, &Ps, &Us);
-  Ps = PetscMax(Ps, PetscMax(ctx->pfloor[a->mat], ctx->pfloor[b->mat]));
+  Solve(ctx, a, b, a->rho, b->rho, &l, &r, &Ps, &Us);
   PairFactors(ctx, a, b, gw, &ca, &cb);
   const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps;
   fa->deps -= ca * (Us - l.U);
@@ -92,15 +99,12 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, PetscReal dx, PetscRea
   fb->dE -= tb * Us;
 }
 
-/* Contact solution of states ql, qr (rho, P, U^x, U^y) projected on n, floored at -p_inf. */
+/* Contact solution of the states ql, qr (rho, P, U^x, U^y) projected on n. */
 static inline void Contact(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, const PetscReal *ql, const PetscReal *qr, const PetscReal n[2], CsphContactState *l, CsphContactState *r, PetscReal *Ps, PetscReal *Us)
 {
   l->P = ql[CSPH_Q_P]; l->U = ql[CSPH_Q_UX] * n[0] + ql[CSPH_Q_UY] * n[1]; l->Z = ql[CSPH_Q_RHO] * a->Z / a->rho;
   r->P = qr[CSPH_Q_P]; r->U = qr[CSPH_Q_UX] * n[0] + qr[CSPH_Q_UY] * n[1]; r->Z = qr[CSPH_Q_RHO] * b->Z / b->rho;
-  if (ctx->shock) CsphShockImpedance(l, r, ql[CSPH_Q_RHO], qr[CSPH_Q_RHO], ctx->shock_s[a->mat], ctx->shock_s[b->mat]);
-  if (ctx->rs) ctx->rs(l, r, Ps, Us);
-  else CsphRiemannAcoustic(l, r, Ps, Us);
-  *Ps = PetscMax(*Ps, PetscMax(ctx->pfloor[a->mat], ctx->pfloor[b->mat]));
+  Solve(ctx, a, b, ql[CSPH_Q_RHO], qr[CSPH_Q_RHO], l, r, Ps, Us);
 }
 
 /* MUSCL and/or correction (eqs. 15-17). muscl, kgc are compile-time constants at the call
