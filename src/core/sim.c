@@ -85,7 +85,7 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   PetscCall(PetscOptionsString("-csph_scheme", "Contact scheme: harmonic, arithmetic, geometric, parshikov2000", "", scheme, scheme, sizeof(scheme), NULL));
   PetscCall(CsphSchemeFromName(scheme, &sim->scheme));
   sim->pair = sim->geom == CSPH_GEOM_PLANAR ? CsphSchemePlanar : sim->scheme;
-  PetscCall(PetscOptionsString("-csph_riemann", "Contact solver: acoustic, shock (impedance rho (c + s |dU|) in compression)", "", riemann, riemann, sizeof(riemann), NULL));
+  PetscCall(PetscOptionsString("-csph_riemann", "Contact solver: acoustic, shock (two-shock: impedance rho (c + s w) on each wave that compresses, w its velocity jump)", "", riemann, riemann, sizeof(riemann), NULL));
   PetscCall(CsphRiemannFromName(riemann, &sim->riemann));
   sim->shock_s = 0.0;
   PetscCall(PetscOptionsReal("-csph_shock_s", "Slope s of the shock Hugoniot U_s = c + s u_p (-csph_riemann shock); 0: (gamma + 1)/2 per material, exact for strong shocks", "", sim->shock_s, &sim->shock_s, NULL));
