@@ -111,7 +111,8 @@ static void Perturb(CsphSim *sim)
     x[CSPH_UX] += 0.2 * Hash(id, 0);
     x[CSPH_UY] += 0.2 * Hash(id, 1);
     x[CSPH_EPS] = 0.1 * Hash(id, 2);
-    x[CSPH_E] += 0.5 * Hash(id, 3) + 0.5 * (x[CSPH_UX] * x[CSPH_UX] + x[CSPH_UY] * x[CSPH_UY]);
+    /* the energy slot holds E (total form) or e (-csph_energy internal) */
+    x[CSPH_E] += 0.5 * Hash(id, 3) + (sim->energy == CSPH_ENERGY_INTERNAL ? 0.0 : 0.5 * (x[CSPH_UX] * x[CSPH_UX] + x[CSPH_UY] * x[CSPH_UY]));
   }
   RestoreState(sim, s);
 }
@@ -207,18 +208,7 @@ TEST_CASE("internal-energy form and two-shock solver keep the pair exchange cons
     CsphSim *sim = MakeSim(Blob("axisymmetric", "harmonic") + variant + extra);
     REQUIRE(sim);
     const bool internal = sim->energy == CSPH_ENERGY_INTERNAL;
-    {
-      State st = GetState(sim);
-      for (PetscInt i = 0; i < st.n; i++) {
-        PetscReal *x  = &st.x[i * CSPH_NSTATE];
-        long       id = sim->w.id[i];
-        x[CSPH_UX] += 0.2 * Hash(id, 0);
-        x[CSPH_UY] += 0.2 * Hash(id, 1);
-        x[CSPH_EPS] = 0.1 * Hash(id, 2);
-        x[CSPH_E] += 0.5 * Hash(id, 3) + (internal ? 0.0 : 0.5 * (x[CSPH_UX] * x[CSPH_UX] + x[CSPH_UY] * x[CSPH_UY]));
-      }
-      RestoreState(sim, st);
-    }
+    Perturb(sim);
     State    st = GetState(sim);
     std::vector<double> x(st.x, st.x + st.n * CSPH_NSTATE);
     RestoreState(sim, st);

@@ -20,7 +20,7 @@ typedef void (*CsphRiemannFn)(const CsphContactState *l, const CsphContactState 
 typedef struct {
   const char   *name;
   CsphRiemannFn solve;
-  PetscBool     shock; /* impedance Z = rho (c + s max(U_l - U_r, 0)) in compression */
+  PetscBool     shock; /* two-shock impedance first (CsphShockImpedance) */
 } CsphRiemann;
 
 /* Shock impedance (method.md sec. 4: Z = rho (c + s |dU|)), solved consistently as in the
@@ -29,7 +29,7 @@ typedef struct {
    (w_l = U_l - U*, w_r = U* - U_r; a positive w is a shock, the linear U_s = c + s u_p
    Hugoniot; a negative w keeps the acoustic impedance). s = (gamma + 1)/2 makes the strong-shock
    pressure of a gamma-law gas exact. Newton on F(U*) = P*_left - P*_right (strictly decreasing)
-   from the acoustic U*; on return l->Z, r->Z are the secant impedances of the converged waves,
+   from the mean velocity; on return l->Z, r->Z are the secant impedances of the converged waves,
    so the acoustic formula below reproduces U* and P* exactly. Unlike an impedance built from
    the approach speed U_l - U_r alone, this answers a pressure jump (a hot gas against a cold
    one at rest, Sedov, LeBlanc) with a shock at once. */
