@@ -29,6 +29,17 @@ static double LatticeSum(const char *kernel, double eta)
   return s;
 }
 
+// Largest |rate| of U, eps and E over all particles, times h / scale (a velocity): round-off
+// when a state is exactly in equilibrium.
+static double MaxScaledRate(CsphSim *sim, double scale)
+{
+  auto   f   = Rhs(sim);
+  double big = 0;
+  for (PetscInt i = 0; i < sim->w.nown; i++)
+    for (int c = CSPH_UX; c < CSPH_NSTATE; c++) big = std::fmax(big, std::fabs(f[i * CSPH_NSTATE + c]) * sim->w.pu[i].h / scale);
+  return GlobalMax(big);
+}
+
 static const char *kGas = " -csph_materials gas -csph_material_gas_gamma 1.4 -csph_progress 0";
 static const char *kFirstOrder = " -csph_reconstruction none -csph_correction none";
 
@@ -39,13 +50,9 @@ TEST_CASE("a uniform state at rest stays at rest in planar geometry with walls a
                        " -csph_bc_ylo wall -csph_bc_yhi wall -csph_nbodies 1 -csph_body0_box 0,0.4,0,0.2 -csph_body0_rho 1 -csph_body0_p 1";
     CsphSim *sim = MakeSim(opts);
     REQUIRE(sim);
-    auto   f   = Rhs(sim);
-    double big = 0;
-    for (PetscInt i = 0; i < sim->w.nown; i++)
-      for (int c = CSPH_UX; c < CSPH_NSTATE; c++) big = std::fmax(big, std::fabs(f[i * CSPH_NSTATE + c]) * sim->w.pu[i].h);
     // rates scaled by h (P/rho = 1): a symmetric lattice cancels exactly, up to round-off
     INFO("bc " << bc);
-    CHECK(GlobalMax(big) < 1e-12);
+    CHECK(MaxScaledRate(sim, 1.0) < 1e-12);
     CsphSimDestroy(&sim);
   }
 }
@@ -239,12 +246,8 @@ TEST_CASE("a cold gas in uniform motion keeps its density and velocity in every 
                        " -csph_bc_ylo periodic -csph_bc_yhi periodic -csph_nbodies 1 -csph_body0_box 0,0.2,0,0.2 -csph_body0_rho 1 -csph_body0_e 0 -csph_body0_velocity 0.3,-0.2";
     CsphSim *sim = MakeSim(opts);
     REQUIRE(sim);
-    auto   f   = Rhs(sim);
-    double big = 0;
-    for (PetscInt i = 0; i < sim->w.nown; i++)
-      for (int c : {CSPH_UX, CSPH_UY, CSPH_EPS, CSPH_E}) big = std::fmax(big, std::fabs(f[i * CSPH_NSTATE + c]) * sim->w.pu[i].h / 0.36);
     INFO(variant << riemann);
-    CHECK(GlobalMax(big) < 1e-12);
+    CHECK(MaxScaledRate(sim, 0.36) < 1e-12); // |U| = 0.36
     CsphSimDestroy(&sim);
   }
 }

@@ -23,6 +23,10 @@ typedef struct {
   PetscBool     shock; /* two-shock impedance first (CsphShockImpedance) */
 } CsphRiemann;
 
+/* Impedance sums below this count as zero (both sides cold): far below any impedance in any
+   unit system, and 1/(Z_l + Z_r) of a denormal sum would overflow. */
+#define CSPH_Z_TINY 1e-200
+
 /* Shock impedance (method.md sec. 4: Z = rho (c + s |dU|)), solved consistently as in the
    two-shock solver of Dukowicz (J. Comput. Phys. 61 (1985) 119): each side's wave obeys
    P* = P_k + rho_k (c_k + s_k w_k) w_k with w_k the velocity jump across that wave
@@ -43,7 +47,7 @@ static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, 
     const PetscReal wl = l->U - u, wr = u - r->U, pl = PetscMax(wl, 0), pr = PetscMax(wr, 0);
     const PetscReal F  = l->P + (Zl + al * pl) * wl - r->P - (Zr + ar * pr) * wr;
     const PetscReal dF = Zl + 2 * al * pl + Zr + 2 * ar * pr; /* -F'(u) */
-    if (!(dF > 1e-200)) break;
+    if (!(dF > CSPH_Z_TINY)) break;
     const PetscReal du = F / dF;
     if (PetscIsInfOrNanReal(u + du)) break;
     u += du;
@@ -53,21 +57,27 @@ static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, 
   r->Z = Zr + ar * PetscMax(u - r->U, 0);
 }
 
+/* Contact velocity of the acoustic solution (method.md sec. 4), the mean when both sides are
+   cold. The pair passes also use it on other projections (the corrected strain, eq. 15). */
+static inline PetscReal CsphContactVelocity(PetscReal Ul, PetscReal Zl, PetscReal Pl, PetscReal Ur, PetscReal Zr, PetscReal Pr)
+{
+  if (!(Zl + Zr > CSPH_Z_TINY)) return 0.5 * (Ul + Ur);
+  const PetscReal iz = 1.0 / (Zl + Zr);
+  return (Ul * Zl + Ur * Zr + (Pl - Pr)) * iz;
+}
+
 /* Acoustic solution (method.md sec. 4):
    U* = (U_l Z_l + U_r Z_r + P_l - P_r)/(Z_l + Z_r),
    P* = (P_r Z_l + P_l Z_r - Z_l Z_r (U_r - U_l))/(Z_l + Z_r). */
 static inline void CsphRiemannAcoustic(const CsphContactState *l, const CsphContactState *r, PetscReal *Pstar, PetscReal *Ustar)
 {
-  /* both sides cold (c = 0, e.g. Noh's initial state): no wave. The bound is far below any
-     impedance in any unit system and keeps 1/(Z_l + Z_r) finite for denormal sums */
-  if (!(l->Z + r->Z > 1e-200)) {
-    *Ustar = 0.5 * (l->U + r->U);
+  *Ustar = CsphContactVelocity(l->U, l->Z, l->P, r->U, r->Z, r->P);
+  if (!(l->Z + r->Z > CSPH_Z_TINY)) { /* both sides cold (c = 0, e.g. Noh's initial state): no wave */
     *Pstar = 0.5 * (l->P + r->P);
     return;
   }
-  PetscReal iz = 1.0 / (l->Z + r->Z);
-  *Ustar       = (l->U * l->Z + r->U * r->Z + (l->P - r->P)) * iz;
-  *Pstar       = (r->P * l->Z + l->P * r->Z - l->Z * r->Z * (r->U - l->U)) * iz;
+  const PetscReal iz = 1.0 / (l->Z + r->Z);
+  *Pstar             = (r->P * l->Z + l->P * r->Z - l->Z * r->Z * (r->U - l->U)) * iz;
 }
 
 PETSC_EXTERN PetscErrorCode CsphRiemannFromName(const char *name, CsphRiemann *rs);

@@ -182,14 +182,11 @@ static inline void PairGeneral(PetscInt i, PetscInt j, PetscReal dx, PetscReal d
     /* strain (eq. 15): each side projects with its own L^-1 */
     const PetscReal *La = ctx->gs[i].Li, *Lb = ctx->gs[j].Li;
     const PetscReal  Zl = l.Z, Zr = r.Z; /* the impedances the contact solution used */
-    const PetscReal iz = Zl + Zr > 1e-200 ? 1.0 / (Zl + Zr) : 0.0; /* as CsphRiemannAcoustic */
     const PetscReal  na[2] = {-(La[0] * ex + La[1] * ey), -(La[1] * ex + La[2] * ey)};
     const PetscReal  nb[2] = {Lb[0] * ex + Lb[1] * ey, Lb[1] * ex + Lb[2] * ey};
     const PetscReal  ula = ql[CSPH_Q_UX] * na[0] + ql[CSPH_Q_UY] * na[1], ura = qr[CSPH_Q_UX] * na[0] + qr[CSPH_Q_UY] * na[1];
     const PetscReal  ulb = qr[CSPH_Q_UX] * nb[0] + qr[CSPH_Q_UY] * nb[1], urb = ql[CSPH_Q_UX] * nb[0] + ql[CSPH_Q_UY] * nb[1];
-    /* both sides cold (Z = 0): the contact moves with the mean, as in CsphRiemannAcoustic */
-    const PetscReal  Ua = iz > 0 ? (ula * Zl + ura * Zr + (l.P - r.P)) * iz : 0.5 * (ula + ura);
-    const PetscReal  Ub = iz > 0 ? (ulb * Zr + urb * Zl + (r.P - l.P)) * iz : 0.5 * (ulb + urb);
+    const PetscReal  Ua = CsphContactVelocity(ula, Zl, l.P, ura, Zr, r.P), Ub = CsphContactVelocity(ulb, Zr, r.P, urb, Zl, l.P);
     fa->deps -= ca * (Ua - (a->u[0] * na[0] + a->u[1] * na[1]));
     fb->deps -= cb * (Ub - (b->u[0] * nb[0] + b->u[1] * nb[1]));
   } else {
