@@ -17,21 +17,35 @@ find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
 
 file(GLOB_RECURSE CSPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.c)
-add_library(csph ${CSPH_SOURCES})
-target_include_directories(csph PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>
-  PRIVATE ${METIS_INCLUDE_DIR})
-target_link_libraries(csph PUBLIC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_C ${METIS_LIBRARY} m)
-target_compile_options(csph PRIVATE -Wall -Wextra)
 
-add_executable(csph_exe src/main.c)
-set_target_properties(csph_exe PROPERTIES OUTPUT_NAME csph)
-target_link_libraries(csph_exe PRIVATE csph)
-target_compile_options(csph_exe PRIVATE -Wall -Wextra)
+# One library per spatial dimension, from the same sources (include/csph/dim.h): the 2-D build
+# (planar and axisymmetric, csph) and the 3-D Cartesian build (csph3d).
+function(csph_build lib exe dim)
+  add_library(${lib} ${CSPH_SOURCES})
+  target_compile_definitions(${lib} PUBLIC CSPH_DIM=${dim})
+  target_include_directories(${lib} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>
+    PRIVATE ${METIS_INCLUDE_DIR})
+  target_link_libraries(${lib} PUBLIC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_C ${METIS_LIBRARY} m)
+  target_compile_options(${lib} PRIVATE -Wall -Wextra)
+  add_executable(${exe}_exe src/main.c)
+  set_target_properties(${exe}_exe PROPERTIES OUTPUT_NAME ${exe})
+  target_link_libraries(${exe}_exe PRIVATE ${lib})
+  target_compile_options(${exe}_exe PRIVATE -Wall -Wextra)
+endfunction()
+csph_build(csph csph 2)
+option(CSPH_BUILD_3D "Also build csph3d, the 3-D Cartesian build of the same sources" ON)
+if(CSPH_BUILD_3D)
+  csph_build(csph3d csph3d 3)
+endif()
 
 include(GNUInstallDirs)
-install(TARGETS csph csph_exe
+set(CSPH_INSTALL_TARGETS csph csph_exe)
+if(CSPH_BUILD_3D)
+  list(APPEND CSPH_INSTALL_TARGETS csph3d_exe)
+endif()
+install(TARGETS ${CSPH_INSTALL_TARGETS}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -4,22 +4,28 @@
 static const char help[] = "csph: contact SPH for axisymmetric (r-z) and planar flows.\n"
                            "Usage: mpirun -n N csph -options_file cases/NAME.opts [-csph_* options] [-ts_* options]\n";
 
-static PetscErrorCode Main(void)
+static PetscErrorCode Main(int *code)
 {
-  CsphSim *sim = NULL;
+  CsphSim  *sim = NULL;
+  PetscBool failed;
 
   PetscFunctionBegin;
   PetscCall(CsphSimCreate(PETSC_COMM_WORLD, &sim));
   PetscCall(CsphSimSetFromOptions(sim));
-  if (sim->help) { /* options listed; nothing to run */
-    PetscCall(CsphSimDestroy(&sim));
-    PetscFunctionReturn(0);
+  if (!sim->help) { /* with -help the options are listed; nothing to run */
+    PetscCall(CsphSimSetUp(sim));
+    PetscCall(PetscPrintf(sim->comm,
+                          "csph: case %s, %s, scheme %s, %" PetscInt_FMT
+                          " particles on %d ranks (load imbalance %.3f, %s), output in %s\n",
+                          sim->out.name, sim->ph.geom->name, sim->ph.pair->name, sim->P.nglobal, (int)sim->size,
+                          (double)sim->part.imbalance, CsphBalanceNames[sim->part.balance], sim->out.outdir));
+    PetscCall(CsphSimRun(sim, &failed));
+    if (failed) *code = 3; /* a failed run: reported and saved */
+    else
+      PetscCall(PetscPrintf(sim->comm,
+                            "csph: done: %" PetscInt_FMT " steps, t = %g, wall %.2f s; ParaView file %s/%s.xmf\n",
+                            sim->ti.loop.step, (double)sim->ti.loop.t, sim->ti.wall, sim->out.outdir, sim->out.name));
   }
-  PetscCall(CsphSimSetUp(sim));
-  PetscCall(CsphOutputPrepare(sim));
-  PetscCall(PetscPrintf(sim->comm, "csph: case %s, %s, scheme %s, %" PetscInt_FMT " particles on %d ranks (load imbalance %.3f, %s), output in %s\n", sim->name, CsphGeometryNames[sim->geom], sim->pair.name, sim->nglobal, (int)sim->size, (double)sim->halo.imbalance, CsphBalanceNames[sim->halo.balance], sim->outdir));
-  PetscCall(CsphSimRun(sim));
-  PetscCall(PetscPrintf(sim->comm, "csph: done: %" PetscInt_FMT " steps, t = %g, wall %.2f s; ParaView file %s/%s.xmf\n", sim->steps, (double)sim->t_end, sim->wall, sim->outdir, sim->name));
   PetscCall(CsphSimDestroy(&sim));
   PetscFunctionReturn(0);
 }
@@ -27,17 +33,20 @@ static PetscErrorCode Main(void)
 int main(int argc, char **argv)
 {
   PetscErrorCode ierr;
+  int            code = 0;
 
   ierr = PetscInitialize(&argc, &argv, NULL, help);
   if (ierr) return 1;
   ierr = CsphErrorHandlerPush();
-  if (!ierr) ierr = Main();
+  if (!ierr) ierr = Main(&code);
   if (ierr) {
     /* user-input errors are collective: finalize cleanly and exit 2; anything else aborts */
-    if (ierr == CSPH_ERR_INPUT) { PetscFinalize(); return 2; }
-    if (ierr == CSPH_ERR_FAIL) { PetscFinalize(); return 3; } /* failed run, reported and saved */
+    if (ierr == CSPH_ERR_INPUT) {
+      PetscFinalize();
+      return 2;
+    }
     MPI_Abort(MPI_COMM_WORLD, 1);
     return 1;
   }
-  return PetscFinalize() ? 1 : 0;
+  return PetscFinalize() ? 1 : code;
 }

@@ -1,7 +1,7 @@
 find_package(Catch2 2 REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-add_executable(csph_tests test_main.cpp test_kernel.cpp test_riemann.cpp test_scheme.cpp test_gradient.cpp)
+add_executable(csph_tests test_main.cpp test_kernel.cpp test_riemann.cpp test_scheme.cpp test_gradient.cpp test_units.cpp test_neighbours.cpp)
 target_link_libraries(csph_tests PRIVATE csph Catch2::Catch2 MPI::MPI_CXX)
 
 set(MPIRUN_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
@@ -10,8 +10,8 @@ set(SRC ${CMAKE_SOURCE_DIR})
 
 # unit and scheme tests, serial and on 2 ranks
 add_test(NAME unit COMMAND csph_tests)
-add_test(NAME unit_mpi2 COMMAND mpiexec -n 2 $<TARGET_FILE:csph_tests> "[uniform],[conservation],[gradient]")
-add_test(NAME unit_mpi3 COMMAND mpiexec -n 3 $<TARGET_FILE:csph_tests> "[uniform],[conservation],[gradient]")
+add_test(NAME unit_mpi2 COMMAND mpiexec -n 2 $<TARGET_FILE:csph_tests> "[uniform],[conservation],[gradient],[neighbours]")
+add_test(NAME unit_mpi3 COMMAND mpiexec -n 3 $<TARGET_FILE:csph_tests> "[uniform],[conservation],[gradient],[neighbours]")
 set_tests_properties(unit unit_mpi2 unit_mpi3 PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 
 # cases: run, then check the L1 error against the exact / reference solution
@@ -34,6 +34,18 @@ foreach(case sod_planar sod_cylindrical)
   add_test(NAME ranks_${case} COMMAND ${SRC}/test/check_ranks.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/${case}.opts ${CMAKE_BINARY_DIR}/test-output/ranks_${case} 1 2 3)
   set_tests_properties(ranks_${case} PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 endforeach()
+
+# formal order of the default variant on the smooth acoustic wave (two resolutions)
+add_test(NAME order_acoustic_wave COMMAND ${PY} ${SRC}/test/check_order.py $<TARGET_FILE:csph_exe> ${CMAKE_BINARY_DIR}/test-output/order)
+
+# a clustered scene repartitioned mid-run, with an axis corner: same answer on 1 and 3 ranks
+add_test(NAME disk_in_gas COMMAND ${SRC}/test/check_disk.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/disk_in_gas.opts ${CMAKE_BINARY_DIR}/test-output/disk)
+set_tests_properties(disk_in_gas PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+
+# the 3-D build of the same sources
+if(CSPH_BUILD_3D)
+  add_test(NAME uniform_3d COMMAND ${PY} ${SRC}/test/check_3d.py $<TARGET_FILE:csph3d_exe> ${CMAKE_BINARY_DIR}/test-output/uniform3d)
+endif()
 
 # ParaView opens the output with every field and time
 add_test(NAME paraview_sod_planar COMMAND pvpython ${SRC}/test/pv_check.py ${CMAKE_BINARY_DIR}/test-output/sod_planar/sod_planar.xmf 11)

@@ -18,16 +18,16 @@ check() { # expected-substring, args...
     echo "ok   ($*): $err"
   fi
 }
-check "-csph_scheme: unknown scheme 'nonsense'" -csph_scheme nonsense
+check "-csph_scheme: unknown value 'nonsense'" -csph_scheme nonsense
 check "-csph_geometry: unknown value 'spherical'" -csph_geometry spherical
 check "-csph_body0_material: unknown material 'steel'" -csph_body0_material steel
-check "-csph_material_gas_eos: unknown equation of state 'vdw'" -csph_material_gas_eos vdw
-check "-csph_body1_rho: density must be positive, got -1" -csph_body1_rho -1
-check "-csph_body0_p: pressure must be positive, got 0" -csph_body0_p 0
-check "-csph_dx: spacing must be positive, got 0" -csph_dx 0
-check "-csph_body1_dx: spacing must be positive, got -0.1" -csph_body1_dx -0.1
+check "-csph_material_gas_eos: unknown value 'vdw'" -csph_material_gas_eos vdw
+check "-csph_body1_rho: must be > 0, got -1" -csph_body1_rho -1
+check "-csph_body0_p: must be > 0, got 0" -csph_body0_p 0
+check "-csph_dx: must be > 0, got 0" -csph_dx 0
+check "-csph_body1_dx: must be > 0, got -0.1" -csph_body1_dx -0.1
 check "body 1 overlaps body 0" -csph_body1_box 0.4,1,0,0.02
-check "-csph_kernel: unknown kernel 'gauss'" -csph_kernel gauss
+check "-csph_kernel: unknown value 'gauss'" -csph_kernel gauss
 check "-csph_bc_xlo: unknown value 'sticky'" -csph_bc_xlo sticky
 check "-csph_output: cannot write to '$src/README.md/x'" -csph_output "$src/README.md/x"
 # nothing written over

@@ -3,11 +3,15 @@
 # visits every particle's pairs in a rank-independent order, docs/method-notes.md), so the final
 # snapshots must agree exactly; the diagnostics totals are global sums whose order depends on
 # the decomposition, so they must agree to round-off (relative 1e-12; measured 4e-14).
+# Usage: check_ranks.sh EXE CASE OUTDIR N1 N2 ... [-- extra csph options]
 set -euo pipefail
 exe=$1; case=$2; out=$3; shift 3
-for n in "$@"; do
-  mpiexec -n "$n" "$exe" -options_file "$case" -csph_output "$out/n$n" -csph_progress 0 -csph_snapshots 1 > /dev/null
+ranks=(); while [ $# -gt 0 ] && [ "$1" != "--" ]; do ranks+=("$1"); shift; done
+[ $# -gt 0 ] && shift
+for n in "${ranks[@]}"; do
+  mpiexec -n "$n" "$exe" -options_file "$case" -csph_output "$out/n$n" -csph_progress 0 -csph_snapshots 1 "$@" > /dev/null
 done
+set -- "${ranks[@]}"
 /usr/bin/python3 - "$out" "$@" <<'PY'
 import sys, numpy as np
 out, ns = sys.argv[1], sys.argv[2:]

@@ -7,8 +7,8 @@ static void Quadrature(const CsphKernel &k, double h, double &norm, double &grad
 {
   // integral of W over the plane (must be 1) and of x dW/dx (must be -1: the SPH gradient of
   // a linear field is exact in the continuum). Midpoint rule on a fine grid.
-  const int    n  = 800;
-  const double L  = 2.0 * h * 1.0001, d = 2 * L / n;
+  const int    n = 800;
+  const double L = 2.0 * h * 1.0001, d = 2 * L / n;
   norm = grad = 0;
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
@@ -22,7 +22,7 @@ TEST_CASE("kernels are normalised and their gradient is consistent", "[kernel]")
 {
   for (const char *name : {"cubic", "wendland2"}) {
     CsphKernel k;
-    REQUIRE(CsphKernelFromName(name, &k) == 0);
+    REQUIRE(CsphKernelFromName(PETSC_COMM_WORLD, name, &k) == 0);
     for (double h : {0.5, 1.3}) {
       double norm, grad;
       Quadrature(k, h, norm, grad);
@@ -38,7 +38,7 @@ TEST_CASE("kernel derivative matches finite differences and vanishes at the supp
 {
   for (const char *name : {"cubic", "wendland2"}) {
     CsphKernel k;
-    CsphKernelFromName(name, &k);
+    CsphKernelFromName(PETSC_COMM_WORLD, name, &k);
     for (double q = 0.05; q < 2.0; q += 0.05) {
       const double e  = 1e-6;
       const double fd = (CsphKernelW(&k, q + e, 1.0) - CsphKernelW(&k, q - e, 1.0)) / (2 * e);
@@ -50,5 +50,5 @@ TEST_CASE("kernel derivative matches finite differences and vanishes at the supp
     CHECK(CsphKerneldW(&k, 2.0, 1.0) == 0.0);
   }
   CsphKernel k;
-  CHECK(CsphKernelFromName("gaussian", &k) == PETSC_ERR_USER_INPUT);
+  CHECK(CsphKernelFromName(PETSC_COMM_WORLD, "gaussian", &k) == PETSC_ERR_USER_INPUT);
 }

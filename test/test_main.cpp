@@ -5,9 +5,9 @@
 
 int main(int argc, char **argv)
 {
-  int   pargc = 1;
-  char *pargv0[] = {argv[0], nullptr};
-  char **pargv = pargv0;
+  int    pargc    = 1;
+  char  *pargv0[] = {argv[0], nullptr};
+  char **pargv    = pargv0;
   if (PetscInitialize(&pargc, &pargv, nullptr, nullptr)) return 1;
   CsphErrorHandlerPush(); // expected input errors print one line, not a traceback
   int result = Catch::Session().run(argc, argv);

@@ -1,4 +1,4 @@
-// The acoustic contact solver (method.md sec. 4) on known states, and its symmetry.
+// The acoustic contact solver (docs/method.md sec. 4) on known states, and its symmetry.
 #include <catch2/catch.hpp>
 #include <csph/riemann.h>
 #include <cmath>
@@ -30,8 +30,9 @@ TEST_CASE("acoustic solver is symmetric under exchange of the sides", "[riemann]
 {
   // seen from b, the line points the other way: swap l and r and negate velocities
   for (int k = 0; k < 50; k++) {
-    const double Pl = 1 + 0.1 * k, Ul = 0.3 - 0.02 * k, Zl = 1 + 0.05 * k, Pr = 2 - 0.01 * k, Ur = -0.1 * k, Zr = 3 - 0.04 * k;
-    double       P1, U1, P2, U2;
+    const double Pl = 1 + 0.1 * k, Ul = 0.3 - 0.02 * k, Zl = 1 + 0.05 * k, Pr = 2 - 0.01 * k, Ur = -0.1 * k,
+                 Zr = 3 - 0.04 * k;
+    double P1, U1, P2, U2;
     Solve(Pl, Ul, Zl, Pr, Ur, Zr, P1, U1);
     Solve(Pr, -Ur, Zr, Pl, -Ul, Zl, P2, U2);
     CHECK(P2 == Approx(P1).epsilon(1e-14));
@@ -41,7 +42,8 @@ TEST_CASE("acoustic solver is symmetric under exchange of the sides", "[riemann]
 
 // Two-shock impedance (CsphShockImpedance): rho_l, rho_r, s and the states, then the acoustic
 // formula with the returned secant impedances.
-static void SolveShock(double rl, double Pl, double Ul, double Zl, double rr, double Pr, double Ur, double Zr, double s, double &P, double &U)
+static void SolveShock(double rl, double Pl, double Ul, double Zl, double rr, double Pr, double Ur, double Zr, double s,
+                       double &P, double &U)
 {
   CsphContactState l{Pl, Ul, Zl}, r{Pr, Ur, Zr};
   CsphShockImpedance(&l, &r, rl, rr, s, s);
@@ -61,8 +63,8 @@ TEST_CASE("two-shock impedance: strong-shock limits and the shock Hugoniot", "[r
   // pressure jump; the converged state lies on both wave curves
   const double rl = 1, Pl = 1000, cl = std::sqrt(g * Pl / rl), rr = 1, Pr = 1e-6, cr = std::sqrt(g * Pr / rr);
   SolveShock(rl, Pl, 0, rl * cl, rr, Pr, 0, rr * cr, s, P, U);
-  CHECK(P - Pl == Approx(-rl * cl * (U - 0)).epsilon(1e-12));        // left: rarefaction (acoustic)
-  CHECK(P - Pr == Approx(rr * (cr + s * U) * U).epsilon(1e-12));     // right: shock, Us = c + s u
+  CHECK(P - Pl == Approx(-rl * cl * (U - 0)).epsilon(1e-12));    // left: rarefaction (acoustic)
+  CHECK(P - Pr == Approx(rr * (cr + s * U) * U).epsilon(1e-12)); // right: shock, Us = c + s u
   // against the exact solution of this Riemann problem (scripts/csph_ref.py riemann_star:
   // P* = 445.62, U* = 18.282 for gamma = 5/3): the left rarefaction keeps the acoustic branch,
   // which overestimates its pressure drop; measured P* = 344 (-23 %), U* = 16.07 (-12 %), so the
@@ -75,8 +77,9 @@ TEST_CASE("two-shock impedance: strong-shock limits and the shock Hugoniot", "[r
 TEST_CASE("two-shock impedance is symmetric and reduces to the acoustic solver without shocks", "[riemann]")
 {
   for (int k = 0; k < 50; k++) {
-    const double rl = 1 + 0.02 * k, Pl = 1 + 0.3 * k, Ul = 0.3 - 0.05 * k, Zl = 1 + 0.05 * k, rr = 2 - 0.01 * k, Pr = 2 - 0.02 * k, Ur = -0.1 * k, Zr = 3 - 0.04 * k;
-    double       P1, U1, P2, U2;
+    const double rl = 1 + 0.02 * k, Pl = 1 + 0.3 * k, Ul = 0.3 - 0.05 * k, Zl = 1 + 0.05 * k, rr = 2 - 0.01 * k,
+                 Pr = 2 - 0.02 * k, Ur = -0.1 * k, Zr = 3 - 0.04 * k;
+    double P1, U1, P2, U2;
     SolveShock(rl, Pl, Ul, Zl, rr, Pr, Ur, Zr, 1.3, P1, U1);
     SolveShock(rr, Pr, -Ur, Zr, rl, Pl, -Ul, Zl, 1.3, P2, U2);
     CHECK(P2 == Approx(P1).epsilon(1e-12));

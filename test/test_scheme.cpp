@@ -1,5 +1,5 @@
 // Scheme properties: uniform states stay uniform; total momentum and energy are conserved to
-// round-off by the conservative family (method.md eqs. 12-14, conditions 1 and 2).
+// round-off by the conservative family (docs/method.md eqs. 12-14, conditions 1 and 2).
 #include <catch2/catch.hpp>
 #include "helpers.hpp"
 #include <cmath>
@@ -10,7 +10,10 @@ static double GlobalMax(double v)
   MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
   return v;
 }
-static void GlobalSum(double *v, int n) { MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD); }
+static void GlobalSum(double *v, int n)
+{
+  MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+}
 
 // Lattice sum X = sum_b dx^2 d |W'(d/h)| / h^2 cos^2(theta) over a square lattice (the SPH
 // gradient of x at a lattice point, 1 in the continuum). Its defect 1 - X is the hoop
@@ -18,7 +21,7 @@ static void GlobalSum(double *v, int n) { MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_
 static double LatticeSum(const char *kernel, double eta)
 {
   CsphKernel k;
-  CsphKernelFromName(kernel, &k);
+  CsphKernelFromName(PETSC_COMM_WORLD, kernel, &k);
   double s = 0;
   for (int i = -8; i <= 8; i++)
     for (int j = -8; j <= 8; j++) {
@@ -33,21 +36,25 @@ static double LatticeSum(const char *kernel, double eta)
 // when a state is exactly in equilibrium.
 static double MaxScaledRate(CsphSim *sim, double scale)
 {
-  auto   f   = Rhs(sim);
-  double big = 0;
-  for (PetscInt i = 0; i < sim->w.nown; i++)
-    for (int c = CSPH_UX; c < CSPH_NSTATE; c++) big = std::fmax(big, std::fabs(f[i * CSPH_NSTATE + c]) * sim->w.pu[i].h / scale);
+  auto        f = Rhs(sim);
+  const Slots S(sim);
+  double      big = 0;
+  for (PetscInt i = 0; i < NOwn(sim); i++)
+    for (int c = S.ux; c < S.bs; c++) big = std::fmax(big, std::fabs(f[i * S.bs + c]) * Rec(sim, i).h / scale);
   return GlobalMax(big);
 }
 
-static const char *kGas = " -csph_materials gas -csph_material_gas_gamma 1.4 -csph_progress 0";
+static const char *kGas        = " -csph_materials gas -csph_material_gas_gamma 1.4 -csph_progress 0";
 static const char *kFirstOrder = " -csph_reconstruction none -csph_correction none";
 
 TEST_CASE("a uniform state at rest stays at rest in planar geometry with walls and periodic sides", "[uniform]")
 {
   for (const char *bc : {"wall", "periodic"}) {
-    std::string opts = std::string(kGas) + kFirstOrder + " -csph_geometry planar -csph_dx 0.01 -csph_domain 0,0.4,0,0.2 -csph_bc_xlo " + bc + " -csph_bc_xhi " + bc +
-                       " -csph_bc_ylo wall -csph_bc_yhi wall -csph_nbodies 1 -csph_body0_box 0,0.4,0,0.2 -csph_body0_rho 1 -csph_body0_p 1";
+    std::string opts = std::string(kGas) + kFirstOrder +
+                       " -csph_geometry planar -csph_dx 0.01 -csph_domain 0,0.4,0,0.2 -csph_bc_xlo " + bc +
+                       " -csph_bc_xhi " + bc +
+                       " -csph_bc_ylo wall -csph_bc_yhi wall -csph_nbodies 1 -csph_body0_box 0,0.4,0,0.2 "
+                       "-csph_body0_rho 1 -csph_body0_p 1";
     CsphSim *sim = MakeSim(opts);
     REQUIRE(sim);
     // rates scaled by h (P/rho = 1): a symmetric lattice cancels exactly, up to round-off
@@ -57,48 +64,54 @@ TEST_CASE("a uniform state at rest stays at rest in planar geometry with walls a
   }
 }
 
-TEST_CASE("a uniform state at rest next to the axis: exact in the axis zone, bounded by the lattice defect elsewhere", "[uniform][axis]")
+TEST_CASE("a uniform state at rest next to the axis: exact in the axis zone, bounded by the lattice defect elsewhere",
+          "[uniform][axis]")
 {
-  for (const char *variant : {" -csph_reconstruction none -csph_correction none", " -csph_reconstruction none -csph_correction kgc", " -csph_correction kgc -csph_reconstruction muscl"})
-  for (const char *scheme : {"harmonic", "arithmetic", "geometric", "parshikov2000"}) {
-    std::string opts = std::string(kGas) + variant + " -csph_geometry axisymmetric -csph_scheme " + scheme +
-                       " -csph_dx 0.01 -csph_domain 0,0.3,0,0.1 -csph_bc_xhi wall -csph_bc_ylo periodic -csph_bc_yhi periodic"
-                       " -csph_nbodies 1 -csph_body0_box 0,0.3,0,0.1 -csph_body0_rho 1 -csph_body0_p 1";
-    CsphSim *sim = MakeSim(opts);
-    REQUIRE(sim);
-    auto         f      = Rhs(sim);
-    const double defect = std::fabs(1.0 - LatticeSum("cubic", sim->eta));
-    double       zero = 0, zone = 0, hoop = 0;
-    for (PetscInt i = 0; i < sim->w.nown; i++) {
-      const CsphPart *p = &sim->w.pu[i];
-      for (int c : {CSPH_UY, CSPH_EPS, CSPH_E}) zero = std::fmax(zero, std::fabs(f[i * CSPH_NSTATE + c]) * p->h);
-      const double ar = std::fabs(f[i * CSPH_NSTATE + CSPH_UX]);
-      if (p->beta == 1.0 || !sim->scheme.conservative) zone = std::fmax(zone, ar * p->h);
-      else hoop = std::fmax(hoop, ar * p->r);
+  for (const char *variant :
+       {" -csph_reconstruction none -csph_correction none", " -csph_reconstruction none -csph_correction kgc",
+        " -csph_correction kgc -csph_reconstruction muscl"})
+    for (const char *scheme : {"harmonic", "arithmetic", "geometric", "parshikov2000"}) {
+      std::string opts =
+        std::string(kGas) + variant + " -csph_geometry axisymmetric -csph_scheme " + scheme +
+        " -csph_dx 0.01 -csph_domain 0,0.3,0,0.1 -csph_bc_xhi wall -csph_bc_ylo periodic -csph_bc_yhi periodic"
+        " -csph_nbodies 1 -csph_body0_box 0,0.3,0,0.1 -csph_body0_rho 1 -csph_body0_p 1";
+      CsphSim *sim = MakeSim(opts);
+      REQUIRE(sim);
+      auto         f = Rhs(sim);
+      const Slots  S(sim);
+      const double defect = std::fabs(1.0 - LatticeSum("cubic", sim->ph.eta));
+      double       zero = 0, zone = 0, hoop = 0;
+      for (PetscInt i = 0; i < NOwn(sim); i++) {
+        const CsphPart *p = &Rec(sim, i);
+        for (int c : {S.uy, S.eps, S.E}) zero = std::fmax(zero, std::fabs(f[i * S.bs + c]) * p->h);
+        const double ar = std::fabs(f[i * S.bs + S.ux]);
+        if (p->beta == 1.0 || !sim->ph.scheme.conservative) zone = std::fmax(zone, ar * p->h);
+        else hoop = std::fmax(hoop, ar * p->r);
+      }
+      INFO(scheme << variant << ": lattice defect " << defect << ", max |dUr/dt| r rho/P " << GlobalMax(hoop));
+      PetscPrintf(PETSC_COMM_WORLD, "uniform state, %s%s: max |dUr/dt| r rho/P = %.3e (lattice defect %.3e)\n", scheme,
+                  variant, GlobalMax(hoop), defect);
+      CHECK(GlobalMax(zero) < 1e-12);
+      // parshikov2000 (and every scheme inside the axis zone) uses the cross-sections S_b as
+      // they stand: a uniform lattice cancels exactly
+      CHECK(GlobalMax(zone) < 1e-12);
+      // conservative schemes: the hoop term P/(rho r) is balanced by the lattice sum X, so the
+      // residual is (1 - X) P/(rho r) (the mean radius factor of each scheme changes it by
+      // O(h/r)); allow 1.5 times the lattice defect
+      const bool kgc = std::string(variant).find("kgc") != std::string::npos;
+      if (kgc && std::string(scheme) == "harmonic") {
+        // eqs. 15-17 (the harmonic member with L^-1): the harmonic factor is linear in r_b and
+        // the corrected gradient of r is exact, so the hoop term is balanced to round-off
+        CHECK(GlobalMax(hoop) < 1e-11);
+      } else if (kgc) {
+        // arithmetic / geometric factors are not linear in r_b: the correction does not cancel
+        // their residual (measured 1.56 and 0.80 times the lattice defect); allow 2 times
+        CHECK(GlobalMax(hoop) <= 2.0 * defect);
+      } else {
+        CHECK(GlobalMax(hoop) <= 1.5 * defect);
+      }
+      CsphSimDestroy(&sim);
     }
-    INFO(scheme << variant << ": lattice defect " << defect << ", max |dUr/dt| r rho/P " << GlobalMax(hoop));
-    PetscPrintf(PETSC_COMM_WORLD, "uniform state, %s%s: max |dUr/dt| r rho/P = %.3e (lattice defect %.3e)\n", scheme, variant, GlobalMax(hoop), defect);
-    CHECK(GlobalMax(zero) < 1e-12);
-    // parshikov2000 (and every scheme inside the axis zone) uses the cross-sections S_b as
-    // they stand: a uniform lattice cancels exactly
-    CHECK(GlobalMax(zone) < 1e-12);
-    // conservative schemes: the hoop term P/(rho r) is balanced by the lattice sum X, so the
-    // residual is (1 - X) P/(rho r) (the mean radius factor of each scheme changes it by
-    // O(h/r)); allow 1.5 times the lattice defect
-    const bool kgc = std::string(variant).find("kgc") != std::string::npos;
-    if (kgc && std::string(scheme) == "harmonic") {
-      // eqs. 15-17 (the harmonic member with L^-1): the harmonic factor is linear in r_b and
-      // the corrected gradient of r is exact, so the hoop term is balanced to round-off
-      CHECK(GlobalMax(hoop) < 1e-11);
-    } else if (kgc) {
-      // arithmetic / geometric factors are not linear in r_b: the correction does not cancel
-      // their residual (measured 1.56 and 0.80 times the lattice defect); allow 2 times
-      CHECK(GlobalMax(hoop) <= 2.0 * defect);
-    } else {
-      CHECK(GlobalMax(hoop) <= 1.5 * defect);
-    }
-    CsphSimDestroy(&sim);
-  }
 }
 
 // A blob with random velocities and pressures, away from the axis, free surfaces only.
@@ -106,20 +119,23 @@ static std::string Blob(const char *geom, const char *scheme)
 {
   return std::string(kGas) + " -csph_geometry " + geom + " -csph_scheme " + scheme +
          " -csph_dx 0.03 -csph_nbodies 2 -csph_body0_shape disk -csph_body0_centre 1.5,0 -csph_body0_radius 0.3"
-         " -csph_body0_rho 1 -csph_body0_p 1 -csph_body1_box 1.9,2.2,-0.2,0.2 -csph_body1_rho 0.2 -csph_body1_p 0.5 -csph_body1_velocity -0.5,0.2";
+         " -csph_body0_rho 1 -csph_body0_p 1 -csph_body1_box 1.9,2.2,-0.2,0.2 -csph_body1_rho 0.2 -csph_body1_p 0.5 "
+         "-csph_body1_velocity -0.5,0.2";
 }
 
 static void Perturb(CsphSim *sim)
 {
-  State s = GetState(sim);
+  State       s = GetState(sim);
+  const Slots S(sim);
   for (PetscInt i = 0; i < s.n; i++) {
-    PetscReal *x = &s.x[i * CSPH_NSTATE];
-    long       id = sim->w.id[i];
-    x[CSPH_UX] += 0.2 * Hash(id, 0);
-    x[CSPH_UY] += 0.2 * Hash(id, 1);
-    x[CSPH_EPS] = 0.1 * Hash(id, 2);
+    PetscReal *x  = &s.x[i * S.bs];
+    long       id = Id(sim, i);
+    x[S.ux] += 0.2 * Hash(id, 0);
+    x[S.uy] += 0.2 * Hash(id, 1);
+    x[S.eps] = 0.1 * Hash(id, 2);
     /* the energy slot holds E (total form) or e (-csph_energy internal) */
-    x[CSPH_E] += 0.5 * Hash(id, 3) + (sim->energy == CSPH_ENERGY_INTERNAL ? 0.0 : 0.5 * (x[CSPH_UX] * x[CSPH_UX] + x[CSPH_UY] * x[CSPH_UY]));
+    x[S.E] += 0.5 * Hash(id, 3) +
+              (sim->ph.energy == CSPH_ENERGY_INTERNAL ? 0.0 : 0.5 * (x[S.ux] * x[S.ux] + x[S.uy] * x[S.uy]));
   }
   RestoreState(sim, s);
 }
@@ -127,14 +143,15 @@ static void Perturb(CsphSim *sim)
 // Relative imbalance of sum_a m_a dQ_a/dt for Q = U^x (planar only), U^y|U^z, E.
 static void Imbalance(CsphSim *sim, double rel[3])
 {
-  auto   f = Rhs(sim);
-  double s[6] = {0, 0, 0, 0, 0, 0};
-  for (PetscInt i = 0; i < sim->w.nown; i++) {
-    const double m = sim->w.mass[i];
+  auto        f = Rhs(sim);
+  const Slots S(sim);
+  double      s[6] = {0, 0, 0, 0, 0, 0};
+  for (PetscInt i = 0; i < NOwn(sim); i++) {
+    const double m = Mass(sim, i);
     int          k = 0;
-    for (int c : {CSPH_UX, CSPH_UY, CSPH_E}) {
-      s[k] += m * f[i * CSPH_NSTATE + c];
-      s[3 + k] += std::fabs(m * f[i * CSPH_NSTATE + c]);
+    for (int c : {S.ux, S.uy, S.E}) {
+      s[k] += m * f[i * S.bs + c];
+      s[3 + k] += std::fabs(m * f[i * S.bs + c]);
       k++;
     }
   }
@@ -142,23 +159,25 @@ static void Imbalance(CsphSim *sim, double rel[3])
   for (int k = 0; k < 3; k++) rel[k] = std::fabs(s[k]) / s[3 + k];
 }
 
-static const char *kVariants[] = {" -csph_reconstruction none -csph_correction none", " -csph_reconstruction muscl -csph_correction none", " -csph_reconstruction none -csph_correction kgc", " -csph_reconstruction muscl -csph_correction kgc"};
+static const char *kVariants[] = {
+  " -csph_reconstruction none -csph_correction none", " -csph_reconstruction muscl -csph_correction none",
+  " -csph_reconstruction none -csph_correction kgc", " -csph_reconstruction muscl -csph_correction kgc"};
 
 TEST_CASE("conservative schemes conserve total momentum and energy to round-off per RHS", "[conservation]")
 {
   double rel[3];
   for (const char *variant : kVariants)
-  for (const char *scheme : {"harmonic", "arithmetic", "geometric"}) {
-    CsphSim *sim = MakeSim(Blob("axisymmetric", scheme) + variant);
-    REQUIRE(sim);
-    Perturb(sim);
-    Imbalance(sim, rel);
-    INFO(scheme << variant << ": z-momentum " << rel[1] << ", energy " << rel[2]);
-    // round-off of a sum of ~10^4 pair terms of either sign, relative to sum |terms|
-    CHECK(rel[1] < 1e-13);
-    CHECK(rel[2] < 1e-13);
-    CsphSimDestroy(&sim);
-  }
+    for (const char *scheme : {"harmonic", "arithmetic", "geometric"}) {
+      CsphSim *sim = MakeSim(Blob("axisymmetric", scheme) + variant);
+      REQUIRE(sim);
+      Perturb(sim);
+      Imbalance(sim, rel);
+      INFO(scheme << variant << ": z-momentum " << rel[1] << ", energy " << rel[2]);
+      // round-off of a sum of ~10^4 pair terms of either sign, relative to sum |terms|
+      CHECK(rel[1] < 1e-13);
+      CHECK(rel[2] < 1e-13);
+      CsphSimDestroy(&sim);
+    }
   for (const char *variant : kVariants) {
     CsphSim *sim = MakeSim(Blob("planar", "harmonic") + variant);
     REQUIRE(sim);
@@ -179,7 +198,8 @@ TEST_CASE("parshikov2000 does not conserve: its imbalance is reported", "[conser
   REQUIRE(sim);
   Perturb(sim);
   Imbalance(sim, rel);
-  PetscPrintf(PETSC_COMM_WORLD, "parshikov2000 relative imbalance per RHS: z-momentum %.3e, energy %.3e\n", rel[1], rel[2]);
+  PetscPrintf(PETSC_COMM_WORLD, "parshikov2000 relative imbalance per RHS: z-momentum %.3e, energy %.3e\n", rel[1],
+              rel[2]);
   // its pair factor 2/r_b is not symmetric (condition 1 fails): far above round-off
   CHECK(rel[1] > 1e-6);
   CHECK(rel[2] > 1e-6);
@@ -188,51 +208,60 @@ TEST_CASE("parshikov2000 does not conserve: its imbalance is reported", "[conser
 
 TEST_CASE("total z-momentum and energy stay conserved over TS steps", "[conservation][ts]")
 {
-  for (const char *ts : {"-ts_type ssp -csph_reconstruction none -csph_correction none", "-ts_type rk -ts_rk_type 3bs -ts_adapt_type basic", "-ts_type ssp"}) {
-    std::string opts = Blob("axisymmetric", "harmonic") + " -csph_t_end 0.05 -csph_snapshots 1 -csph_output test-output/conservation " + ts;
-    CsphSim    *sim  = MakeSim(opts);
+  for (const char *ts : {"-ts_type ssp -csph_reconstruction none -csph_correction none",
+                         "-ts_type rk -ts_rk_type 3bs -ts_adapt_type basic", "-ts_type ssp"}) {
+    std::string opts = Blob("axisymmetric", "harmonic") +
+                       " -csph_t_end 0.05 -csph_snapshots 1 -csph_output test-output/conservation " + ts;
+    CsphSim *sim = MakeSim(opts);
     REQUIRE(sim);
     Perturb(sim);
-    REQUIRE(CsphOutputPrepare(sim) == 0);
-    REQUIRE(CsphSimRun(sim) == 0);
-    const double ps = std::sqrt(2 * sim->tot0.mass * sim->tot0.energy);
-    INFO(ts << ": " << sim->steps << " steps");
-    CHECK(sim->steps > 5);
-    CHECK(std::fabs(sim->tot_last.mom[1] - sim->tot0.mom[1]) / ps < 1e-13);
-    CHECK(std::fabs(sim->tot_last.energy - sim->tot0.energy) / sim->tot0.energy < 1e-13);
+    PetscBool failed = PETSC_TRUE;
+    REQUIRE(CsphSimRun(sim, &failed) == 0);
+    REQUIRE(!failed);
+    const CsphTotals &t0 = sim->out.tot0, &t1 = sim->out.tot_last;
+    const double      ps = std::sqrt(2 * t0.mass * t0.energy);
+    INFO(ts << ": " << sim->ti.loop.step << " steps");
+    CHECK(sim->ti.loop.step > 5);
+    CHECK(std::fabs(t1.mom[1] - t0.mom[1]) / ps < 1e-13);
+    CHECK(std::fabs(t1.energy - t0.energy) / t0.energy < 1e-13);
     // masses are constants: only the summation order (migration) can change the total
-    CHECK(std::fabs(sim->tot_last.mass - sim->tot0.mass) / sim->tot0.mass < 1e-14);
+    CHECK(std::fabs(t1.mass - t0.mass) / t0.mass < 1e-14);
     CsphSimDestroy(&sim);
   }
 }
 
-TEST_CASE("internal-energy form and two-shock solver keep the pair exchange conservative per RHS", "[conservation][energy]")
+TEST_CASE("internal-energy form and two-shock solver keep the pair exchange conservative per RHS",
+          "[conservation][energy]")
 {
   // -csph_energy internal evolves e with de = dE - U.dU: sum m (de + U.dU) is the total-energy
   // balance and must vanish to round-off like the total form's sum m dE (docs/method-notes.md 9)
   for (const char *variant : kVariants)
-  for (const char *extra : {" -csph_energy internal", " -csph_energy internal -csph_riemann shock", " -csph_riemann shock"}) {
-    CsphSim *sim = MakeSim(Blob("axisymmetric", "harmonic") + variant + extra);
-    REQUIRE(sim);
-    const bool internal = sim->energy == CSPH_ENERGY_INTERNAL;
-    Perturb(sim);
-    State    st = GetState(sim);
-    std::vector<double> x(st.x, st.x + st.n * CSPH_NSTATE);
-    RestoreState(sim, st);
-    auto     f = Rhs(sim);
-    double   s[4] = {0, 0, 0, 0};
-    for (PetscInt i = 0; i < sim->w.nown; i++) {
-      const double m = sim->w.mass[i], *fi = &f[i * CSPH_NSTATE], *xi = &x[i * CSPH_NSTATE];
-      const double dE = fi[CSPH_E] + (internal ? xi[CSPH_UX] * fi[CSPH_UX] + xi[CSPH_UY] * fi[CSPH_UY] : 0.0);
-      s[0] += m * fi[CSPH_UY]; s[1] += std::fabs(m * fi[CSPH_UY]);
-      s[2] += m * dE;          s[3] += std::fabs(m * dE);
+    for (const char *extra :
+         {" -csph_energy internal", " -csph_energy internal -csph_riemann shock", " -csph_riemann shock"}) {
+      CsphSim *sim = MakeSim(Blob("axisymmetric", "harmonic") + variant + extra);
+      REQUIRE(sim);
+      const bool  internal = sim->ph.energy == CSPH_ENERGY_INTERNAL;
+      const Slots S(sim);
+      Perturb(sim);
+      State               st = GetState(sim);
+      std::vector<double> x(st.x, st.x + st.n * S.bs);
+      RestoreState(sim, st);
+      auto   f    = Rhs(sim);
+      double s[4] = {0, 0, 0, 0};
+      for (PetscInt i = 0; i < NOwn(sim); i++) {
+        const double m = Mass(sim, i), *fi = &f[i * S.bs], *xi = &x[i * S.bs];
+        const double dE = fi[S.E] + (internal ? xi[S.ux] * fi[S.ux] + xi[S.uy] * fi[S.uy] : 0.0);
+        s[0] += m * fi[S.uy];
+        s[1] += std::fabs(m * fi[S.uy]);
+        s[2] += m * dE;
+        s[3] += std::fabs(m * dE);
+      }
+      GlobalSum(s, 4);
+      INFO(variant << extra << ": z-momentum " << std::fabs(s[0]) / s[1] << ", energy " << std::fabs(s[2]) / s[3]);
+      CHECK(std::fabs(s[0]) / s[1] < 1e-13);
+      CHECK(std::fabs(s[2]) / s[3] < 1e-13);
+      CsphSimDestroy(&sim);
     }
-    GlobalSum(s, 4);
-    INFO(variant << extra << ": z-momentum " << std::fabs(s[0]) / s[1] << ", energy " << std::fabs(s[2]) / s[3]);
-    CHECK(std::fabs(s[0]) / s[1] < 1e-13);
-    CHECK(std::fabs(s[2]) / s[3] < 1e-13);
-    CsphSimDestroy(&sim);
-  }
 }
 
 TEST_CASE("a cold gas in uniform motion keeps its density and velocity in every variant", "[uniform][cold]")
@@ -241,13 +270,16 @@ TEST_CASE("a cold gas in uniform motion keeps its density and velocity in every 
   // strain (eq. 15) once used a zero contact velocity there, compressing Noh's inflow to 17x
   // instead of 1 + t/r; the rates must vanish to round-off (scaled by h / |U|)
   for (const char *variant : kVariants)
-  for (const char *riemann : {" -csph_riemann acoustic", " -csph_riemann shock"}) {
-    std::string opts = std::string(kGas) + variant + riemann + " -csph_geometry planar -csph_dx 0.01 -csph_domain 0,0.2,0,0.2 -csph_bc_xlo periodic -csph_bc_xhi periodic"
-                       " -csph_bc_ylo periodic -csph_bc_yhi periodic -csph_nbodies 1 -csph_body0_box 0,0.2,0,0.2 -csph_body0_rho 1 -csph_body0_e 0 -csph_body0_velocity 0.3,-0.2";
-    CsphSim *sim = MakeSim(opts);
-    REQUIRE(sim);
-    INFO(variant << riemann);
-    CHECK(MaxScaledRate(sim, 0.36) < 1e-12); // |U| = 0.36
-    CsphSimDestroy(&sim);
-  }
+    for (const char *riemann : {" -csph_riemann acoustic", " -csph_riemann shock"}) {
+      std::string opts =
+        std::string(kGas) + variant + riemann +
+        " -csph_geometry planar -csph_dx 0.01 -csph_domain 0,0.2,0,0.2 -csph_bc_xlo periodic -csph_bc_xhi periodic"
+        " -csph_bc_ylo periodic -csph_bc_yhi periodic -csph_nbodies 1 -csph_body0_box 0,0.2,0,0.2 -csph_body0_rho 1 "
+        "-csph_body0_e 0 -csph_body0_velocity 0.3,-0.2";
+      CsphSim *sim = MakeSim(opts);
+      REQUIRE(sim);
+      INFO(variant << riemann);
+      CHECK(MaxScaledRate(sim, 0.36) < 1e-12); // |U| = 0.36
+      CsphSimDestroy(&sim);
+    }
 }

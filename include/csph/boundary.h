@@ -1,10 +1,10 @@
 /* Domain boundaries. Each side of the box [lo, hi] is open (none), a free-slip mirror wall or
    periodic. In axisymmetric geometry the side r = 0 is the axis: a mirror (ghosts at -r with
-   U^r reversed, method.md sec. 4). Periodic images come through the halo; mirror ghosts are made
+   U^r reversed, docs/method.md sec. 4). Periodic images come through the halo; mirror ghosts are made
    per RHS from owned and halo particles. */
 #ifndef CSPH_BOUNDARY_H
 #define CSPH_BOUNDARY_H
-#include <petscsys.h>
+#include <csph/geometry.h>
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -13,13 +13,48 @@ typedef enum { CSPH_BC_NONE = 0, CSPH_BC_WALL = 1, CSPH_BC_PERIODIC = 2, CSPH_BC
 PETSC_EXTERN const char *CsphBCNames[];
 
 typedef struct {
-  PetscBool  set;          /* a box was given */
-  PetscReal  lo[2], hi[2];
-  CsphBCType bc[2][2];     /* [dim][0 = lo, 1 = hi] */
+  PetscBool  set; /* a box was given */
+  PetscReal  lo[CSPH_DIM], hi[CSPH_DIM];
+  CsphBCType bc[CSPH_DIM][2]; /* [dim][0 = lo, 1 = hi] */
 } CsphDomain;
 
-static inline PetscBool CsphDomainPeriodic(const CsphDomain *d, PetscInt dim) { return d->bc[dim][0] == CSPH_BC_PERIODIC ? PETSC_TRUE : PETSC_FALSE; }
-static inline PetscBool CsphDomainMirror(const CsphDomain *d, PetscInt dim, PetscInt side) { return (d->bc[dim][side] == CSPH_BC_WALL || d->bc[dim][side] == CSPH_BC_AXIS) ? PETSC_TRUE : PETSC_FALSE; }
+static inline PetscBool CsphDomainPeriodic(const CsphDomain *d, PetscInt dim)
+{
+  return d->bc[dim][0] == CSPH_BC_PERIODIC ? PETSC_TRUE : PETSC_FALSE;
+}
+static inline PetscBool CsphDomainMirror(const CsphDomain *d, PetscInt dim, PetscInt side)
+{
+  return (d->bc[dim][side] == CSPH_BC_WALL || d->bc[dim][side] == CSPH_BC_AXIS) ? PETSC_TRUE : PETSC_FALSE;
+}
+
+/* -csph_domain and -csph_bc_*; the axis side comes from the geometry */
+PETSC_EXTERN PetscErrorCode CsphDomainSetFromOptions(MPI_Comm comm, const CsphGeometry *geom, CsphDomain *d);
+
+/* The particle records of one RHS: owned [0, nown), halo [nown, nown + nhalo), mirror ghosts
+   after, with their sort keys; a mirror ghost knows its source and the reflected coordinate. */
+typedef struct {
+  PetscInt    nown, nhalo, nmirror, n, cap;
+  CsphPart   *p;
+  PetscInt64 *key;  /* (id, image code, mirror kind): orders cells the same way on every rank */
+  PetscInt   *msrc; /* per mirror ghost: its source index */
+  PetscInt   *mdim; /* per mirror ghost: the reflected coordinate */
+} CsphRecords;
+
+PETSC_EXTERN PetscErrorCode CsphRecordsReserve(CsphRecords *r, PetscInt n);
+PETSC_EXTERN PetscErrorCode CsphRecordsDestroy(CsphRecords *r);
+
+/* Key of record with this id and periodic image code, before mirrors */
+#define CSPH_MIRROR_KINDS (1 << CSPH_DIM)
+#define CSPH_IMAGE_CODES  (CSPH_DIM == 2 ? 64 : 512)
+static inline PetscInt64 CsphRecordKey(PetscInt id, PetscInt code)
+{
+  return CSPH_MIRROR_KINDS * (CSPH_IMAGE_CODES * (PetscInt64)id + code);
+}
+
+/* Mirror ghosts of owned and halo records (and of earlier mirrors, for corners) within `reach`
+   of a wall or the axis: position reflected, vectors by their parity, geometry's volume rule. */
+PETSC_EXTERN PetscErrorCode CsphAddMirrors(const CsphDomain *d, const CsphGeometry *geom, const CsphStateLayout *L,
+                                           PetscReal reach, CsphRecords *r);
 
 #ifdef __cplusplus
 }

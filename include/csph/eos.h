@@ -1,5 +1,6 @@
-/* Equations of state. Evaluated over index lists of one material at a time, so the dispatch
-   costs once per material per RHS, not once per particle. */
+/* Equations of state: an ops table per material with its own data, registered by name
+   (-csph_material_<name>_eos). Evaluated over index lists of one material at a time, so the
+   dispatch costs once per material per RHS, not once per particle. */
 #ifndef CSPH_EOS_H
 #define CSPH_EOS_H
 #include <petscsys.h>
@@ -7,30 +8,41 @@
 extern "C" {
 #endif
 
-#define CSPH_MAX_MATERIALS 16
 #define CSPH_NAME_LEN 64
 
 typedef struct CsphMaterial CsphMaterial;
 
 typedef struct {
-  const char *name;
-  /* P and c from rho and specific internal energy e, for the n particles idx[0..n) */
-  void (*eval)(const CsphMaterial *m, PetscInt n, const PetscInt *idx, const PetscReal *rho, const PetscReal *e, PetscReal *P, PetscReal *c);
+  /* reads -csph_material_<name>_* (every option of this EOS, with its default) */
+  PetscErrorCode (*setfromoptions)(PetscOptionItems *PetscOptionsObject, CsphMaterial *m);
+  /* P and c from rho and specific internal energy e, for the n particles idx[0..n); a state with
+     c^2 < 0 is not admissible and returns c = -1 so the caller can stop the run cleanly */
+  void (*eval)(const CsphMaterial *m, PetscInt n, const PetscInt *idx, const PetscReal *rho, const PetscReal *e,
+               PetscReal *P, PetscReal *c);
   /* specific internal energy from rho and P (initial conditions) */
   PetscReal (*energy)(const CsphMaterial *m, PetscReal rho, PetscReal P);
-} CsphEOS;
+  /* the lowest pressure the material carries (0 for a gas, -p_inf for a stiffened gas): the
+     floor of the contact pressure and of the reconstructed pressures */
+  PetscReal (*pmin)(const CsphMaterial *m);
+  /* slope s of the shock Hugoniot U_s = c + s u_p, used by the two-shock impedance */
+  PetscReal (*shock_slope)(const CsphMaterial *m);
+  PetscErrorCode (*destroy)(CsphMaterial *m);
+} CsphEOSOps;
 
 struct CsphMaterial {
-  char           name[CSPH_NAME_LEN];
-  const CsphEOS *eos;
-  PetscReal      gamma; /* adiabatic exponent */
-  PetscReal      pinf;  /* stiffened-gas constant (0: ideal gas) */
+  char       name[CSPH_NAME_LEN];
+  char       eos[CSPH_NAME_LEN]; /* registered name of the EOS */
+  CsphEOSOps ops;
+  void      *data; /* the EOS's parameters */
 };
 
-PETSC_EXTERN PetscErrorCode CsphEOSFromName(const char *name, const CsphEOS **eos);
-PETSC_EXTERN const char    *CsphEOSNames[];
-/* Reads -csph_material_<name>_* options; names the option on a bad value. */
-PETSC_EXTERN PetscErrorCode CsphMaterialSetFromOptions(PetscOptionItems *PetscOptionsObject, CsphMaterial *m, const char *name);
+PETSC_EXTERN PetscFunctionList CsphEOSList;
+PETSC_EXTERN PetscErrorCode    CsphEOSRegisterAll(void);
+/* The EOS types (one file each in src/eos/): fill m->ops and allocate m->data */
+PETSC_EXTERN PetscErrorCode CsphEOSCreate_Ideal(CsphMaterial *m);
+PETSC_EXTERN PetscErrorCode CsphEOSCreate_Stiffened(CsphMaterial *m);
+PETSC_EXTERN PetscErrorCode CsphEOSCreate_Tait(CsphMaterial *m);
+
 /* Scalar convenience for tests and set-up */
 PETSC_EXTERN void CsphMaterialEval(const CsphMaterial *m, PetscReal rho, PetscReal e, PetscReal *P, PetscReal *c);
 

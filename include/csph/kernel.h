@@ -1,9 +1,9 @@
-/* Smoothing kernels in 2-D (planar x-y or the r-z half-plane).
-   W(q; h) = sigma / h^2 * w(q), q = |x_a - x_b| / h, support q < 2.
+/* Smoothing kernels in CSPH_DIM dimensions (2-D: planar x-y or the r-z half-plane).
+   W(q; h) = sigma / h^DIM * w(q), q = |x_a - x_b| / h, support q < 2.
    The pair loop needs dW/dq (the talk's W'_ab), so grad_a W_ab = (W'_ab / h_ab) e_ab. */
 #ifndef CSPH_KERNEL_H
 #define CSPH_KERNEL_H
-#include <petscsys.h>
+#include <csph/dim.h>
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -13,27 +13,35 @@ typedef enum { CSPH_KERNEL_CUBIC = 0, CSPH_KERNEL_WENDLAND2 = 1 } CsphKernelType
 typedef struct {
   const char    *name;
   CsphKernelType type;
-  PetscReal      sigma;   /* 2-D normalisation for h = 1 */
+  PetscReal      sigma;   /* normalisation in CSPH_DIM dimensions for h = 1 */
   PetscReal      support; /* in units of h */
 } CsphKernel;
 
-PETSC_EXTERN PetscErrorCode CsphKernelFromName(const char *name, CsphKernel *k);
-PETSC_EXTERN const char    *CsphKernelNames[];
+PETSC_EXTERN PetscFunctionList CsphKernelList;
+PETSC_EXTERN PetscErrorCode    CsphKernelRegisterAll(void);
+PETSC_EXTERN PetscErrorCode    CsphKernelFromName(MPI_Comm comm, const char *name, CsphKernel *k);
 
-/* Cubic B-spline (Monaghan & Lattanzio 1985), sigma = 10/(7 pi). */
+/* Cubic B-spline (Monaghan & Lattanzio 1985), sigma = 10/(7 pi) in 2-D, 1/pi in 3-D. */
 static inline PetscReal CsphCubicW(PetscReal q)
 {
   if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-  if (q < 2.0) { PetscReal t = 2.0 - q; return 0.25 * t * t * t; }
+  if (q < 2.0) {
+    PetscReal t = 2.0 - q;
+    return 0.25 * t * t * t;
+  }
   return 0.0;
 }
 static inline PetscReal CsphCubicdW(PetscReal q)
 {
   if (q < 1.0) return q * (-3.0 + 2.25 * q);
-  if (q < 2.0) { PetscReal t = 2.0 - q; return -0.75 * t * t; }
+  if (q < 2.0) {
+    PetscReal t = 2.0 - q;
+    return -0.75 * t * t;
+  }
   return 0.0;
 }
-/* Wendland C2 (Wendland 1995; Dehnen & Aly 2012) with support 2h, sigma = 7/(4 pi). */
+/* Wendland C2 (Wendland 1995; Dehnen & Aly 2012) with support 2h, sigma = 7/(4 pi) in 2-D,
+   21/(16 pi) in 3-D. */
 static inline PetscReal CsphWendland2W(PetscReal q)
 {
   if (q >= 2.0) return 0.0;
@@ -55,13 +63,44 @@ static inline PetscReal CsphKerneldWq(CsphKernelType kt, PetscReal q)
   }
 }
 /* q where |dW/dq| is largest: 2/3 for the cubic spline, 1/2 for Wendland C2 */
-static inline PetscReal CsphKernelQPeak(CsphKernelType kt) { return kt == CSPH_KERNEL_WENDLAND2 ? 0.5 : 2.0 / 3.0; }
+static inline PetscReal CsphKernelQPeak(CsphKernelType kt)
+{
+  return kt == CSPH_KERNEL_WENDLAND2 ? 0.5 : 2.0 / 3.0;
+}
+/* W'_ab / h_ab of a pair at distance d with mean smoothing length hab */
+static inline PetscReal CsphKernelGrad(CsphKernelType kt, PetscReal sigma, PetscReal d, PetscReal hab)
+{
+  const PetscReal q  = d / hab;
+  const PetscReal dw = CsphKerneldWq(kt, q);
+  return sigma * dw / CsphHPowGrad(hab);
+}
+/* W'/h for the pair of a particle with its own mirror image (axis or wall): below the q of the
+   largest |W'| it grows as q_peak/q, the coupling of a finite-volume cell to its wall face
+   (docs/method-notes.md 4); elsewhere the plain gradient. */
+static inline PetscReal CsphKernelGradSelfImage(CsphKernelType kt, PetscReal sigma, PetscReal d, PetscReal hab)
+{
+  const PetscReal q = d / hab, qp = CsphKernelQPeak(kt);
+  if (q < qp) return sigma * CsphKerneldWq(kt, qp) * (qp / q) / CsphHPowGrad(hab);
+  return CsphKernelGrad(kt, sigma, d, hab);
+}
+/* h^DIM */
+static inline PetscReal CsphHPow(PetscReal h)
+{
+#if CSPH_DIM == 2
+  return h * h;
+#else
+  return h * h * h;
+#endif
+}
 static inline PetscReal CsphKernelW(const CsphKernel *k, PetscReal q, PetscReal h)
 {
   PetscReal w = k->type == CSPH_KERNEL_WENDLAND2 ? CsphWendland2W(q) : CsphCubicW(q);
-  return k->sigma * w / (h * h);
+  return k->sigma * w / CsphHPow(h);
 }
-static inline PetscReal CsphKerneldW(const CsphKernel *k, PetscReal q, PetscReal h) { return k->sigma * CsphKerneldWq(k->type, q) / (h * h); }
+static inline PetscReal CsphKerneldW(const CsphKernel *k, PetscReal q, PetscReal h)
+{
+  return k->sigma * CsphKerneldWq(k->type, q) / CsphHPow(h);
+}
 
 #ifdef __cplusplus
 }

@@ -1,27 +1,28 @@
-/* Cell lists: O(N) neighbour search. Particles are binned into square cells of side >= the
+/* Cell lists: O(N) neighbour search. Particles are binned into cubic cells of side >= the
    largest kernel support and sorted by cell (counting sort), so the pair loop walks memory in
    order and visits each pair once through a half stencil. */
 #ifndef CSPH_NEIGHBOURS_H
 #define CSPH_NEIGHBOURS_H
-#include <petscsys.h>
+#include <csph/dim.h>
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 typedef struct {
-  PetscReal lo[2], size;
-  PetscInt  nc[2];
+  PetscReal lo[CSPH_DIM], size;
+  PetscInt  nc[CSPH_DIM];
   PetscInt *start; /* ncell + 1 offsets into the sorted order */
   PetscInt *order; /* sorted position -> original index */
   PetscInt *cell;  /* original index -> cell (work) */
   PetscInt  cap_cells, cap_n;
 } CsphCellList;
 
-/* Bins n points (x[i*stride], x[i*stride+1]) into cells of side `size` on a grid anchored at
-   the origin, and orders each cell by key (when given). With the same keys on every rank, the
-   pair loop then visits every particle's pairs in the same order on any number of ranks, so
-   results do not depend on the decomposition, not even in round-off. */
-PETSC_EXTERN PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride, PetscReal size, const PetscInt64 *key);
+/* Bins n points (x[i*stride + d]) into cells of side `size` on a grid anchored at the origin,
+   and orders each cell by key (when given). With the same keys on every rank, the pair loop
+   then visits every particle's pairs in the same order on any number of ranks, so results do
+   not depend on the decomposition, not even in round-off. */
+PETSC_EXTERN PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride,
+                                              PetscReal size, const PetscInt64 *key);
 PETSC_EXTERN PetscErrorCode CsphCellListDestroy(CsphCellList *cl);
 
 #ifdef __cplusplus

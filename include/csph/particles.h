@@ -1,38 +1,51 @@
-/* Particle storage. The DMSwarm holds, per particle, the TS state block
-   (x|r, y|z, U^x|U^r, U^y|U^z, eps, E) and the constants mass, rho0 (reference density,
-   rho = rho0 exp(-eps)), material and a persistent id. Everything else is derived per RHS. */
+/* Particle storage and the records the pair passes read.
+
+   The DMSwarm holds the fields of the table in include/csph/fields.h: the TS state block
+   (include/csph/state.h) and the constants mass, rho0 (reference density, rho = rho0 exp(-eps)),
+   material and a persistent id. Everything else is derived per RHS (include/csph/derive.h). */
 #ifndef CSPH_PARTICLES_H
 #define CSPH_PARTICLES_H
 #include <petscdmswarm.h>
+#include <csph/state.h>
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-enum { CSPH_X = 0, CSPH_Y, CSPH_UX, CSPH_UY, CSPH_EPS, CSPH_E, CSPH_NSTATE };
-
-#define CSPH_FIELD_STATE "state"
-#define CSPH_FIELD_MASS  "mass"
-#define CSPH_FIELD_RHO0  "rho0"
-#define CSPH_FIELD_MAT   "material"
-#define CSPH_FIELD_ID    "id"
-
-/* Per-particle data the pair loop reads, packed for the cache (one 96-byte record). */
+/* Per-particle data the pair loop reads, packed for the cache (one 96-byte record in 2-D). */
 typedef struct {
-  PetscReal x[2], u[2];
+  PetscReal x[CSPH_DIM], u[CSPH_DIM];
   PetscReal rho, P, Z, h;
-  PetscReal V;    /* m / (g rho): g = 2 pi (axisymmetric) or 1 (planar) */
-  PetscReal r;    /* |radius| used by the pair factor (1 in planar) */
+  PetscReal V;    /* m / (g rho): g = 2 pi (axisymmetric) or 1 (Cartesian) */
+  PetscReal r;    /* radius used by the pair factor (1 in Cartesian geometry) */
   PetscReal beta; /* weight of the near-axis scheme */
   PetscInt  src;  /* index in the unsorted particle arrays; < nown for owned particles */
-  PetscInt  mat;  /* material (fills the padding: the record stays 96 bytes) */
+  PetscInt  mat;  /* material (fills the padding: the record stays 96 bytes in 2-D) */
 } CsphPart;
 
 /* Per-particle accumulators of the pair loop. */
 typedef struct {
-  PetscReal deps, du[2], dE;
+  PetscReal deps, du[CSPH_DIM], dE;
 } CsphAcc;
 
-PETSC_EXTERN PetscErrorCode CsphParticlesCreate(MPI_Comm comm, DM *sw);
+/* The particles of a run: the swarm, its state layout and the global count. */
+typedef struct {
+  DM              sw;
+  CsphStateLayout layout;
+  PetscInt        nglobal;
+} CsphParticles;
+
+/* A swarm with every stored field of the table (state of block size L->bs). */
+PETSC_EXTERN PetscErrorCode CsphParticlesCreate(MPI_Comm comm, const CsphStateLayout *L, CsphParticles *p);
+PETSC_EXTERN PetscErrorCode CsphParticlesDestroy(CsphParticles *p);
+/* Moves particles to the ranks in their DMSwarm rank field, then CsphParticlesSortById. */
+PETSC_EXTERN PetscErrorCode CsphParticlesMigrate(CsphParticles *p);
+/* Local particles in id order, every stored field permuted alike. */
+PETSC_EXTERN PetscErrorCode CsphParticlesSortById(CsphParticles *p);
+/* Checks out / restores every stored field (f[CSPH_FLD_*]) */
+PETSC_EXTERN PetscErrorCode CsphParticlesGetFields(CsphParticles *p, void *f[CSPH_NSWARMFIELDS]);
+PETSC_EXTERN PetscErrorCode CsphParticlesRestoreFields(CsphParticles *p, void *f[CSPH_NSWARMFIELDS]);
+/* Bytes of one component of a field in memory */
+PETSC_EXTERN size_t CsphFieldBytes(const CsphField *f);
 
 #ifdef __cplusplus
 }

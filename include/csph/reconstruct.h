@@ -1,28 +1,35 @@
-/* MUSCL reconstruction and kernel-gradient correction (method.md sec. 4-5, eqs. 15-17).
+/* MUSCL reconstruction and kernel-gradient correction (docs/method.md sec. 4-5, eqs. 15-17).
 
    The correction matrix of particle a is L_a = sum_b S_b grad_a W_ab (x) (x_b - x_a) with the
-   cross-sections S_b (the particle measure of the r-z half-plane, eq. 5; planar S_b = m_b/rho_b),
+   cross-sections S_b (the particle measure of the r-z half-plane, eq. 5; Cartesian S_b = m_b/rho_b),
    so the corrected gradient sum_b S_b (F_b - F_a) L_a^-1 grad_a W_ab is exact for linear F.
    L_a is symmetric positive semi-definite; near free surfaces and the axis its small eigenvalue
    drops, so eigenvalues below -csph_kgc_eig_min are raised to it before inverting (a
    continuous fallback that limits the correction to that factor). */
 #ifndef CSPH_RECONSTRUCT_H
 #define CSPH_RECONSTRUCT_H
-#include <petscsys.h>
+#include <csph/dim.h>
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 enum { CSPH_RECON_NONE = 0, CSPH_RECON_MUSCL = 1 };
 enum { CSPH_CORR_NONE = 0, CSPH_CORR_KGC = 1 };
-enum { CSPH_Q_RHO = 0, CSPH_Q_P, CSPH_Q_UX, CSPH_Q_UY, CSPH_NQ };
+PETSC_EXTERN const char *CsphReconstructionNames[];
+PETSC_EXTERN const char *CsphCorrectionNames[];
 
-/* Per-particle result of the gradient pass: L^-1 (xx, xy, yy) and the corrected gradients of
-   rho, P, U^x, U^y. 96 bytes, exchanged through the halo. */
+/* Reconstructed quantities: density, pressure, velocity components */
+enum { CSPH_Q_RHO = 0, CSPH_Q_P, CSPH_Q_U };
+#define CSPH_NQ (2 + CSPH_DIM)
+
+/* Per-particle result of the gradient pass: L^-1 (symmetric storage of dim.h) and the corrected
+   gradients of rho, P, U (g[CSPH_Q_U + i][j] = dU_i/dx_j). 96 bytes in 2-D, exchanged through
+   the halo. */
+#define CSPH_GRAD_PAD (CSPH_DIM == 2 ? 1 : 3)
 typedef struct {
-  PetscReal Li[3];
-  PetscReal g[CSPH_NQ][2];
-  PetscReal pad;
+  PetscReal Li[CSPH_NSYM];
+  PetscReal g[CSPH_NQ][CSPH_DIM];
+  PetscReal pad[CSPH_GRAD_PAD];
 } CsphGrad;
 
 /* Slope limiter: from the particle's own estimate d = grad q . (x_b - x_a) and the pair
@@ -33,8 +40,14 @@ typedef struct {
   CsphLimiterFn f;
 } CsphLimiter;
 
-static inline PetscReal CsphMinmod(PetscReal d, PetscReal D) { return d * D <= 0 ? 0.0 : (PetscAbsReal(d) < PetscAbsReal(D) ? d : D); }
-static inline PetscReal CsphVanLeer(PetscReal d, PetscReal D) { return d * D <= 0 ? 0.0 : 2.0 * d * D / (d + D); }
+static inline PetscReal CsphMinmod(PetscReal d, PetscReal D)
+{
+  return d * D <= 0 ? 0.0 : (PetscAbsReal(d) < PetscAbsReal(D) ? d : D);
+}
+static inline PetscReal CsphVanLeer(PetscReal d, PetscReal D)
+{
+  return d * D <= 0 ? 0.0 : 2.0 * d * D / (d + D);
+}
 static inline PetscReal CsphMC(PetscReal d, PetscReal D)
 {
   if (d * D <= 0) return 0.0;
@@ -42,12 +55,14 @@ static inline PetscReal CsphMC(PetscReal d, PetscReal D)
   return d > 0 ? m : -m;
 }
 
-PETSC_EXTERN const char    *CsphReconstructionNames[];
-PETSC_EXTERN const char    *CsphCorrectionNames[];
-PETSC_EXTERN const char    *CsphLimiterNames[];
-PETSC_EXTERN PetscErrorCode CsphLimiterFromName(const char *name, CsphLimiter *l);
-/* Symmetric 2x2 (xx, xy, yy) inverse with eigenvalues raised to at least emin. */
-PETSC_EXTERN void CsphSymInverseClamped(const PetscReal L[3], PetscReal emin, PetscReal Li[3]);
+PETSC_EXTERN PetscFunctionList CsphLimiterList;
+PETSC_EXTERN PetscErrorCode    CsphLimiterRegisterAll(void);
+PETSC_EXTERN PetscErrorCode    CsphLimiterFromName(MPI_Comm comm, const char *name, CsphLimiter *l);
+/* Symmetric inverse (dim.h storage) with eigenvalues raised to at least emin. */
+PETSC_EXTERN void CsphSymInverseClamped(const PetscReal L[CSPH_NSYM], PetscReal emin, PetscReal Li[CSPH_NSYM]);
+/* Mirror image of a gradient record across coordinate k: L^-1 -> R L^-1 R, scalar gradients
+   -> R g, velocity gradients -> R G R (R = diag with -1 at k). */
+PETSC_EXTERN void CsphGradReflect(CsphGrad *g, PetscInt k);
 
 #ifdef __cplusplus
 }

@@ -1,5 +1,5 @@
 /* Contact (Riemann) solvers between two particles along their line of centres.
-   Convention (method.md sec. 4): l is particle a, r is particle b, velocities are projected on
+   Convention (docs/method.md sec. 4): l is particle a, r is particle b, velocities are projected on
    e_ba, the unit vector from a to b. The solver returns the contact velocity U* (along e_ba)
    and the contact pressure P*. */
 #ifndef CSPH_RIEMANN_H
@@ -20,14 +20,15 @@ typedef void (*CsphRiemannFn)(const CsphContactState *l, const CsphContactState 
 typedef struct {
   const char   *name;
   CsphRiemannFn solve;
-  PetscBool     shock; /* two-shock impedance first (CsphShockImpedance) */
+  PetscBool     shock;    /* two-shock impedance first (CsphShockImpedance) */
+  PetscBool     acoustic; /* solve is CsphRiemannAcoustic: the pair loop inlines it */
 } CsphRiemann;
 
 /* Impedance sums below this count as zero (both sides cold): far below any impedance in any
    unit system, and 1/(Z_l + Z_r) of a denormal sum would overflow. */
 #define CSPH_Z_TINY 1e-200
 
-/* Shock impedance (method.md sec. 4: Z = rho (c + s |dU|)), solved consistently as in the
+/* Shock impedance (docs/method.md sec. 4: Z = rho (c + s |dU|)), solved consistently as in the
    two-shock solver of Dukowicz (J. Comput. Phys. 61 (1985) 119): each side's wave obeys
    P* = P_k + rho_k (c_k + s_k w_k) w_k with w_k the velocity jump across that wave
    (w_l = U_l - U*, w_r = U* - U_r; a positive w is a shock, the linear U_s = c + s u_p
@@ -37,7 +38,8 @@ typedef struct {
    so the acoustic formula below reproduces U* and P* exactly. Unlike an impedance built from
    the approach speed U_l - U_r alone, this answers a pressure jump (a hot gas against a cold
    one at rest, Sedov, LeBlanc) with a shock at once. */
-static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, PetscReal rhol, PetscReal rhor, PetscReal sl, PetscReal sr)
+static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, PetscReal rhol, PetscReal rhor,
+                                      PetscReal sl, PetscReal sr)
 {
   const PetscReal Zl = l->Z, Zr = r->Z, al = rhol * sl, ar = rhor * sr;
   /* from the mean velocity: F is piecewise quadratic in u, so Newton is exact in one step on a
@@ -57,19 +59,21 @@ static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, 
   r->Z = Zr + ar * PetscMax(u - r->U, 0);
 }
 
-/* Contact velocity of the acoustic solution (method.md sec. 4), the mean when both sides are
+/* Contact velocity of the acoustic solution (docs/method.md sec. 4), the mean when both sides are
    cold. The pair passes also use it on other projections (the corrected strain, eq. 15). */
-static inline PetscReal CsphContactVelocity(PetscReal Ul, PetscReal Zl, PetscReal Pl, PetscReal Ur, PetscReal Zr, PetscReal Pr)
+static inline PetscReal CsphContactVelocity(PetscReal Ul, PetscReal Zl, PetscReal Pl, PetscReal Ur, PetscReal Zr,
+                                            PetscReal Pr)
 {
   if (!(Zl + Zr > CSPH_Z_TINY)) return 0.5 * (Ul + Ur);
   const PetscReal iz = 1.0 / (Zl + Zr);
   return (Ul * Zl + Ur * Zr + (Pl - Pr)) * iz;
 }
 
-/* Acoustic solution (method.md sec. 4):
+/* Acoustic solution (docs/method.md sec. 4):
    U* = (U_l Z_l + U_r Z_r + P_l - P_r)/(Z_l + Z_r),
    P* = (P_r Z_l + P_l Z_r - Z_l Z_r (U_r - U_l))/(Z_l + Z_r). */
-static inline void CsphRiemannAcoustic(const CsphContactState *l, const CsphContactState *r, PetscReal *Pstar, PetscReal *Ustar)
+static inline void CsphRiemannAcoustic(const CsphContactState *l, const CsphContactState *r, PetscReal *Pstar,
+                                       PetscReal *Ustar)
 {
   *Ustar = CsphContactVelocity(l->U, l->Z, l->P, r->U, r->Z, r->P);
   if (!(l->Z + r->Z > CSPH_Z_TINY)) { /* both sides cold (c = 0, e.g. Noh's initial state): no wave */
@@ -80,8 +84,9 @@ static inline void CsphRiemannAcoustic(const CsphContactState *l, const CsphCont
   *Pstar             = (r->P * l->Z + l->P * r->Z - l->Z * r->Z * (r->U - l->U)) * iz;
 }
 
-PETSC_EXTERN PetscErrorCode CsphRiemannFromName(const char *name, CsphRiemann *rs);
-PETSC_EXTERN const char    *CsphRiemannNames[];
+PETSC_EXTERN PetscFunctionList CsphRiemannList;
+PETSC_EXTERN PetscErrorCode    CsphRiemannRegisterAll(void);
+PETSC_EXTERN PetscErrorCode    CsphRiemannFromName(MPI_Comm comm, const char *name, CsphRiemann *rs);
 
 #ifdef __cplusplus
 }

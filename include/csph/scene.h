@@ -3,8 +3,8 @@
    (cases/NAME.opts). */
 #ifndef CSPH_SCENE_H
 #define CSPH_SCENE_H
-#include <petscsys.h>
-#include <csph/eos.h>
+#include <csph/boundary.h>
+#include <csph/material.h>
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -18,32 +18,38 @@ PETSC_EXTERN const char *CsphLatticeNames[];
 
 typedef struct {
   CsphShape shape;
-  PetscReal box[4];    /* rect: x0, x1, y0, y1 */
-  PetscReal centre[2]; /* disk */
+  PetscReal box[2 * CSPH_DIM]; /* rect: x0, x1, y0, y1 (, z0, z1) */
+  PetscReal centre[CSPH_DIM];  /* disk */
   PetscReal radius;
   PetscInt  material;  /* index into the scene's materials */
   PetscReal rho, p, e; /* p or e given; the other from the EOS */
   PetscBool p_given;
-  PetscReal vel[2];
-  PetscReal dx;        /* particle spacing of this body */
-  PetscReal wave[2];   /* plane acoustic wave along x: relative amplitude, wavelength (0: none) */
+  PetscReal vel[CSPH_DIM];
+  PetscReal dx;                         /* particle spacing of this body */
+  PetscReal wave[2];                    /* plane acoustic wave along x: relative amplitude, wavelength (0: none) */
   PetscInt  ncut, cut[CSPH_MAX_BODIES]; /* earlier bodies cut out of this one (a gas around a disk) */
 } CsphBody;
 
 typedef struct {
-  PetscInt     nmat;
-  CsphMaterial mat[CSPH_MAX_MATERIALS];
-  PetscInt     nbody;
-  CsphBody     body[CSPH_MAX_BODIES];
-  PetscReal    dx;
-  CsphLattice  lattice;
+  PetscInt    nbody;
+  CsphBody    body[CSPH_MAX_BODIES];
+  PetscReal   dx;
+  CsphLattice lattice;
 } CsphScene;
 
-/* Counts the particles of body b inside the slab (the lattice is deterministic, so every rank
-   generates the same points and keeps its share). */
-PETSC_EXTERN PetscErrorCode CsphBodyLattice(const CsphBody *b, CsphLattice lat, PetscInt *n, PetscReal **xy);
+PETSC_EXTERN PetscErrorCode CsphSceneSetFromOptions(MPI_Comm comm, const CsphGeometry *geom, const CsphMaterials *mats,
+                                                    CsphScene *sc);
+/* Fills the (empty) swarm: every rank runs the deterministic lattice and keeps a contiguous
+   block of global ids; the first decomposition then moves particles to their owners. */
+PETSC_EXTERN PetscErrorCode CsphSceneGenerate(MPI_Comm comm, const CsphScene *sc, const CsphGeometry *geom,
+                                              const CsphMaterials *mats, const CsphDomain *dom, CsphParticles *P);
+/* Reference scales of the scene (smallest spacing, largest c + |U|, largest rho c^2) */
+PETSC_EXTERN void CsphSceneScales(const CsphScene *sc, const CsphMaterials *mats, CsphScales *s);
+
+/* Lattice points of a body: (DIM coordinates, measure) per point */
+PETSC_EXTERN PetscErrorCode CsphBodyLattice(const CsphBody *b, CsphLattice lat, PetscInt *n, PetscReal **pts);
 PETSC_EXTERN PetscBool      CsphBodiesOverlap(const CsphBody *a, const CsphBody *b);
-PETSC_EXTERN PetscBool      CsphBodyContains(const CsphBody *b, PetscReal x, PetscReal y);
+PETSC_EXTERN PetscBool      CsphBodyContains(const CsphBody *b, const PetscReal x[CSPH_DIM]);
 
 #ifdef __cplusplus
 }

@@ -1,82 +1,118 @@
 /* Domain sides: open, mirror wall, periodic, or the axis (r = 0 in axisymmetric geometry). */
-#include <csph/sim.h>
+#include <csph/boundary.h>
+#include <csph/options.h>
 
 const char *CsphBCNames[] = {"none", "wall", "periodic", "axis", NULL};
 
-PetscErrorCode CsphDomainSetFromOptions(CsphSim *sim)
+PetscErrorCode CsphDomainSetFromOptions(MPI_Comm comm, const CsphGeometry *geom, CsphDomain *d)
 {
-  CsphDomain     *d = &sim->domain;
-  PetscReal       box[4];
-  PetscInt        nbox = 4;
-  const char     *side[2][2] = {{"-csph_bc_xlo", "-csph_bc_xhi"}, {"-csph_bc_ylo", "-csph_bc_yhi"}};
-  const PetscBool axi = sim->geom == CSPH_GEOM_AXISYMMETRIC;
+  static const char *axes = "xyz";
+  PetscReal          box[2 * CSPH_DIM];
+  PetscInt           nbox = 2 * CSPH_DIM;
+  const PetscBool    axi  = geom->axis;
 
   PetscFunctionBegin;
-  PetscOptionsBegin(sim->comm, NULL, "csph domain and boundaries", "csph");
-  PetscCall(PetscOptionsRealArray("-csph_domain", "Domain box x0,x1,y0,y1 (r0,r1,z0,z1) for walls and periodic sides", "", box, &nbox, &d->set));
-  if (d->set) {
-    CsphRequire(sim, !(nbox != 4), "-csph_domain: expected 4 numbers x0,x1,y0,y1, got %" PetscInt_FMT, nbox);
-    CsphRequire(sim, !(!(box[1] > box[0]) || !(box[3] > box[2])), "-csph_domain: empty box %g,%g,%g,%g", (double)box[0], (double)box[1], (double)box[2], (double)box[3]);
-    CsphRequire(sim, !(axi && box[0] != 0.0), "-csph_domain: in axisymmetric geometry the box starts at the axis r = 0, got r0 = %g", (double)box[0]);
-    d->lo[0] = box[0]; d->hi[0] = box[1]; d->lo[1] = box[2]; d->hi[1] = box[3];
-  } else {
-    d->lo[0] = d->lo[1] = 0.0; d->hi[0] = d->hi[1] = 0.0;
+  PetscOptionsBegin(comm, NULL, "csph domain and boundaries", "csph");
+  PetscCall(CsphOptionsRealArray("-csph_domain",
+                                 CSPH_DIM == 2 ? "Domain box x0,x1,y0,y1 (r0,r1,z0,z1) for walls and periodic sides"
+                                               : "Domain box x0,x1,y0,y1,z0,z1 for walls and periodic sides",
+                                 box, 0, &nbox, CSPH_ANY, &d->set));
+  for (int k = 0; k < CSPH_DIM; k++) {
+    if (d->set) {
+      CsphRequire(comm, box[2 * k + 1] > box[2 * k], "-csph_domain: empty box along %c: %g,%g", axes[k],
+                  (double)box[2 * k], (double)box[2 * k + 1]);
+      d->lo[k] = box[2 * k];
+      d->hi[k] = box[2 * k + 1];
+    } else d->lo[k] = d->hi[k] = 0.0;
   }
-  for (int k = 0; k < 2; k++) {
+  CsphRequire(comm, !(axi && d->set && box[0] != 0.0),
+              "-csph_domain: in axisymmetric geometry the box starts at the axis r = 0, got r0 = %g", (double)box[0]);
+  for (int k = 0; k < CSPH_DIM; k++) {
+    char side[2][32];
     for (int s = 0; s < 2; s++) {
-      PetscInt  v   = (axi && k == 0 && s == 0) ? CSPH_BC_AXIS : CSPH_BC_NONE;
-      PetscBool set = PETSC_FALSE;
-      PetscCall(CsphChoice(sim->comm, side[k][s], "Boundary condition of this side of -csph_domain", CsphBCNames, &v, &set));
-      CsphRequire(sim, !(axi && k == 0 && s == 0 && v != CSPH_BC_AXIS), "%s: the side r = 0 is the axis in axisymmetric geometry, got '%s'", side[k][s], CsphBCNames[v]);
-      CsphRequire(sim, !(v == CSPH_BC_AXIS && !(axi && k == 0 && s == 0)), "%s: 'axis' is only the side r = 0 (-csph_bc_xlo) in axisymmetric geometry", side[k][s]);
-      CsphRequire(sim, !(v != CSPH_BC_NONE && v != CSPH_BC_AXIS && !d->set), "%s: '%s' needs a box: set -csph_domain x0,x1,y0,y1", side[k][s], CsphBCNames[v]);
+      const PetscBool is_axis = (PetscBool)(axi && k == 0 && s == 0);
+      PetscInt        v       = is_axis ? CSPH_BC_AXIS : CSPH_BC_NONE;
+      PetscCall(PetscSNPrintf(side[s], sizeof(side[s]), "-csph_bc_%c%s", axes[k], s ? "hi" : "lo"));
+      PetscCall(CsphOptionsChoice(side[s], "Boundary condition of this side of -csph_domain", CsphBCNames, &v, NULL));
+      CsphRequire(comm, !(is_axis && v != CSPH_BC_AXIS),
+                  "%s: the side r = 0 is the axis in axisymmetric geometry, got '%s'", side[s], CsphBCNames[v]);
+      CsphRequire(comm, !(v == CSPH_BC_AXIS && !is_axis),
+                  "%s: 'axis' is only the side r = 0 (-csph_bc_xlo) in axisymmetric geometry", side[s]);
+      CsphRequire(comm, !(v != CSPH_BC_NONE && v != CSPH_BC_AXIS && !d->set), "%s: '%s' needs a box: set -csph_domain",
+                  side[s], CsphBCNames[v]);
       d->bc[k][s] = (CsphBCType)v;
     }
-    CsphRequire(sim, !((d->bc[k][0] == CSPH_BC_PERIODIC) != (d->bc[k][1] == CSPH_BC_PERIODIC)), "%s and %s: periodic must be set on both sides", side[k][0], side[k][1]);
+    CsphRequire(comm, !((d->bc[k][0] == CSPH_BC_PERIODIC) != (d->bc[k][1] == CSPH_BC_PERIODIC)),
+                "%s and %s: periodic must be set on both sides", side[0], side[1]);
   }
   PetscOptionsEnd();
   PetscFunctionReturn(0);
 }
 
-/* Mirror ghosts of owned and halo particles (and of earlier mirrors, for corners) within one
-   kernel support of a wall or the axis: position reflected, normal velocity reversed. */
-PetscErrorCode CsphAddMirrors(CsphSim *sim)
+#define GROW(p, nold, nnew) \
+  do { \
+    void *q_; \
+    PetscCall(PetscMalloc(sizeof(*(p)) * (size_t)(nnew), &q_)); \
+    if (nold && (p)) PetscCall(PetscMemcpy(q_, (p), sizeof(*(p)) * (size_t)(nold))); \
+    PetscCall(PetscFree(p)); \
+    (p) = q_; \
+  } while (0)
+
+PetscErrorCode CsphRecordsReserve(CsphRecords *r, PetscInt n)
 {
-  CsphWork       *w     = &sim->w;
-  const PetscReal reach = sim->kernel.support * w->hmax;
-  PetscInt        n     = w->nown + w->nhalo;
+  PetscFunctionBegin;
+  if (n <= r->cap) PetscFunctionReturn(0);
+  const PetscInt cap = n + n / 8 + 64; /* modest headroom: halo and mirror counts change little between steps */
+  GROW(r->p, r->cap, cap);
+  GROW(r->key, r->cap, cap);
+  GROW(r->msrc, r->cap, cap);
+  GROW(r->mdim, r->cap, cap);
+  r->cap = cap;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphRecordsDestroy(CsphRecords *r)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(r->p));
+  PetscCall(PetscFree(r->key));
+  PetscCall(PetscFree(r->msrc));
+  PetscCall(PetscFree(r->mdim));
+  r->cap = r->n = 0;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphAddMirrors(const CsphDomain *d, const CsphGeometry *geom, const CsphStateLayout *L, PetscReal reach,
+                              CsphRecords *r)
+{
+  PetscInt         n  = r->nown + r->nhalo;
+  const CsphParity pu = L->block[1].parity; /* velocity */
 
   PetscFunctionBegin;
-  for (PetscInt i = 0; i < n; i++) w->key[i] = 4 * (64 * (PetscInt64)w->id[i] + (i < w->nown ? CsphImageCode(0, 0) : sim->halo.scode[i - w->nown]));
-  for (int k = 0; k < 2; k++) {
+  for (int k = 0; k < CSPH_DIM; k++) {
     for (int s = 0; s < 2; s++) {
-      if (!CsphDomainMirror(&sim->domain, k, s)) continue;
-      const PetscReal wpos = s == 0 ? sim->domain.lo[k] : sim->domain.hi[k];
-      PetscInt        add  = 0, m = n;
-      for (PetscInt i = 0; i < n; i++) add += PetscAbsReal(w->pu[i].x[k] - wpos) < reach;
-      PetscCall(CsphWorkReserve(w, n + add));
+      if (!CsphDomainMirror(d, k, s)) continue;
+      const PetscReal wpos = s == 0 ? d->lo[k] : d->hi[k];
+      PetscInt        add = 0, m = n;
+      for (PetscInt i = 0; i < n; i++) add += PetscAbsReal(r->p[i].x[k] - wpos) < reach;
+      PetscCall(CsphRecordsReserve(r, n + add));
       for (PetscInt i = 0; i < n; i++) {
-        if (!(PetscAbsReal(w->pu[i].x[k] - wpos) < reach)) continue;
-        CsphPart *g      = &w->pu[m];
-        *g               = w->pu[i];
-        g->x[k]          = 2.0 * wpos - g->x[k];
-        g->u[k]          = -g->u[k];
-        g->src           = m;
-        if (sim->geom == CSPH_GEOM_AXISYMMETRIC && k == 0) {
-          /* a ghost torus keeps the cross-section S of its source at its own radius: V = S r' */
-          const PetscReal rg = PetscAbsReal(g->x[0]);
-          g->V *= rg / g->r;
-          g->r = rg;
-        }
-        w->key[m]        = w->key[i] + k + 1;
-        w->msrc[m]       = i;
-        w->mdim[m]       = k;
+        if (!(PetscAbsReal(r->p[i].x[k] - wpos) < reach)) continue;
+        CsphPart *g = &r->p[m];
+        *g          = r->p[i];
+        g->x[k]     = 2.0 * wpos - g->x[k];
+        CsphParityReflect(pu, k, g->u);
+        g->src = m;
+        geom->mirror(k, g);
+        r->key[m]  = r->key[i] + (1 << k);
+        r->msrc[m] = i;
+        r->mdim[m] = k;
         m++;
       }
       n = m;
     }
   }
-  w->nmirror = n - w->nown - w->nhalo;
-  w->nall    = n;
+  r->nmirror = n - r->nown - r->nhalo;
+  r->n       = n;
   PetscFunctionReturn(0);
 }

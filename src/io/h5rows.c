@@ -9,7 +9,10 @@ hid_t CsphH5RowSpace(const PetscInt *sid, PetscInt n, PetscInt ncomp, PetscInt N
 {
   hsize_t dims[2] = {(hsize_t)N, (hsize_t)ncomp};
   hid_t   fs      = H5Screate_simple(ncomp > 1 ? 2 : 1, dims, NULL);
-  if (n == 0) { H5Sselect_none(fs); return fs; }
+  if (n == 0) {
+    H5Sselect_none(fs);
+    return fs;
+  }
   for (PetscInt i = 0, first = 1; i < n;) {
     PetscInt j = i + 1;
     while (j < n && sid[j] == sid[j - 1] + 1) j++;
@@ -22,7 +25,8 @@ hid_t CsphH5RowSpace(const PetscInt *sid, PetscInt n, PetscInt ncomp, PetscInt N
 }
 
 /* One dataset, written collectively from a buffer in sorted-id order. */
-PetscErrorCode CsphH5WriteRows(hid_t file, const char *name, hid_t type, hid_t fs, const void *buf, PetscInt n, PetscInt ncomp)
+PetscErrorCode CsphH5WriteRows(hid_t file, const char *name, hid_t type, hid_t fs, const void *buf, PetscInt n,
+                               PetscInt ncomp)
 {
   hsize_t cnt = (hsize_t)(n * ncomp);
   hid_t   ms, ds, xfer, sp;
@@ -38,7 +42,9 @@ PetscErrorCode CsphH5WriteRows(hid_t file, const char *name, hid_t type, hid_t f
   xfer = H5Pcreate(H5P_DATASET_XFER);
   H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
   PetscCheck(H5Dwrite(ds, type, ms, fs, xfer, buf) >= 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "H5Dwrite %s failed", name);
-  H5Pclose(xfer); H5Sclose(ms); H5Dclose(ds);
+  H5Pclose(xfer);
+  H5Sclose(ms);
+  H5Dclose(ds);
   PetscFunctionReturn(0);
 }
 
@@ -46,9 +52,9 @@ void CsphH5Attr(hid_t file, const char *name, hid_t type, const void *v)
 {
   hid_t s = H5Screate(H5S_SCALAR), a = H5Acreate2(file, name, type, s, H5P_DEFAULT, H5P_DEFAULT);
   H5Awrite(a, type, v);
-  H5Aclose(a); H5Sclose(s);
+  H5Aclose(a);
+  H5Sclose(s);
 }
-
 
 /* Collective create of PATH.tmp; CsphH5Commit closes it and renames it to PATH, so a crash
    never leaves a half-written PATH. */
@@ -78,5 +84,21 @@ PetscErrorCode CsphH5Commit(MPI_Comm comm, hid_t file, const char *path)
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
   if (rank == 0) PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s", tmp);
+  PetscFunctionReturn(0);
+}
+
+hid_t CsphH5NativeType(CsphH5Type t)
+{
+  return t == CSPH_H5_DOUBLE ? H5T_NATIVE_DOUBLE : (t == CSPH_H5_INT32 ? H5T_NATIVE_INT : H5T_NATIVE_LLONG);
+}
+
+PetscErrorCode CsphH5WriteField(hid_t file, const CsphField *fd, const PetscInt *sid, PetscInt n, PetscInt nc,
+                                PetscInt N, const void *buf)
+{
+  hid_t fs = CsphH5RowSpace(sid, n, nc, N);
+
+  PetscFunctionBegin;
+  PetscCall(CsphH5WriteRows(file, fd->name, CsphH5NativeType(fd->h5), fs, buf, n, nc));
+  H5Sclose(fs);
   PetscFunctionReturn(0);
 }

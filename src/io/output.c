@@ -1,8 +1,6 @@
-/* Output: one HDF5 file per snapshot (written collectively, rows ordered by particle id so the
-   files do not depend on the rank count), an XDMF time series for ParaView's XDMF reader, a
-   per-step diagnostics table and run.json with the run's figures. Files are written under a
-   temporary name and renamed, so a crash never leaves a half-written one behind. */
-#include <csph/sim.h>
+/* Snapshots, XDMF, diagnostics and run.json (include/csph/output.h). */
+#include <csph/output.h>
+#include <csph/options.h>
 #include "h5rows.h"
 #include <dirent.h>
 #include <errno.h>
@@ -10,6 +8,59 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include <sys/resource.h>
+
+/* at most this many snapshots or checkpoints per unit of t_end (a tiny interval would never end) */
+#define CSPH_MAX_OUTPUTS 1e6
+
+PetscErrorCode CsphOutputSetFromOptions(MPI_Comm comm, PetscReal t_end, CsphOutput *o)
+{
+  char def[PETSC_MAX_PATH_LEN];
+
+  PetscFunctionBegin;
+  o->comm = comm;
+  PetscCallMPI(MPI_Comm_rank(comm, &o->rank));
+  PetscCallMPI(MPI_Comm_size(comm, &o->nranks));
+  {
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    o->rss0 = 1024.0 * (double)ru.ru_maxrss;
+  }
+  PetscOptionsBegin(comm, NULL, "csph output", "csph");
+  PetscCall(CsphOptionsName("-csph_name", "Case name (names the output)", "csph", o->name, sizeof(o->name), NULL));
+  PetscCall(CsphOptionsPath("-csph_reference",
+                            "Exact or reference answer, passed to scripts/csph_error through run.json", "",
+                            o->reference, sizeof(o->reference), NULL));
+  PetscCall(PetscSNPrintf(def, sizeof(def), "output/%s", o->name));
+  PetscCall(
+    CsphOptionsPath("-csph_output", "Output folder (default output/<name>)", def, o->outdir, sizeof(o->outdir), NULL));
+  PetscCall(CsphOptionsInt("-csph_snapshots", "Number of snapshots after t = 0 (evenly spaced)", 10, &o->nsnap, 1,
+                           (PetscInt)CSPH_MAX_OUTPUTS, NULL));
+  PetscCall(CsphOptionsReal("-csph_output_dt", "Time between snapshots (0: t_end / -csph_snapshots)", 0.0,
+                            &o->output_dt, CSPH_NONNEGATIVE, NULL));
+  CsphRequire(comm, o->output_dt == 0 || o->output_dt >= t_end / CSPH_MAX_OUTPUTS,
+              "-csph_output_dt: %g gives more than %g snapshots up to t_end = %g", (double)o->output_dt,
+              (double)CSPH_MAX_OUTPUTS, (double)t_end);
+  if (o->output_dt == 0) o->output_dt = t_end / o->nsnap;
+  PetscCall(CsphOptionsReal("-csph_checkpoint_dt", "Time between checkpoints <output>/checkpoint.h5 (0: none)", 0.0,
+                            &o->checkpoint_dt, CSPH_NONNEGATIVE, NULL));
+  CsphRequire(comm, o->checkpoint_dt == 0 || o->checkpoint_dt >= t_end / CSPH_MAX_OUTPUTS,
+              "-csph_checkpoint_dt: %g gives more than %g checkpoints up to t_end = %g", (double)o->checkpoint_dt,
+              (double)CSPH_MAX_OUTPUTS, (double)t_end);
+  PetscCall(CsphOptionsPath("-csph_restart", "Checkpoint file to continue from (the case options must be given too)",
+                            "", o->restart, sizeof(o->restart), NULL));
+  PetscOptionsEnd();
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphOutputDestroy(CsphOutput *o)
+{
+  PetscFunctionBegin;
+  if (o->diag) fclose(o->diag);
+  o->diag = NULL;
+  PetscCall(PetscFree(o->snap_times));
+  PetscCall(CsphViewDestroy(&o->view));
+  PetscFunctionReturn(0);
+}
 
 static PetscErrorCode MkdirP(const char *path, int *err)
 {
@@ -24,103 +75,151 @@ static PetscErrorCode MkdirP(const char *path, int *err)
     if (buf[i] == '/' || buf[i] == 0) {
       char c = buf[i];
       buf[i] = 0;
-      if (mkdir(buf, 0755) && errno != EEXIST) { *err = errno; PetscFunctionReturn(0); }
+      if (mkdir(buf, 0755) && errno != EEXIST) {
+        *err = errno;
+        PetscFunctionReturn(0);
+      }
       buf[i] = c;
     }
   }
   PetscFunctionReturn(0);
 }
 
-/* Creates the output folder and checks it is writable; only then removes the snapshots of an
-   earlier run there. Called after every option has been validated. */
-PetscErrorCode CsphOutputPrepare(CsphSim *sim)
+/* k if name is exactly a snapshot file name snap_NNNN.h5 that csph writes, else -1 */
+static int SnapshotIndex(const char *name)
+{
+  int  k;
+  char back[64];
+  if (sscanf(name, "snap_%d.h5", &k) != 1 || k < 0) return -1;
+  snprintf(back, sizeof(back), "snap_%04d.h5", k);
+  return strcmp(back, name) ? -1 : k;
+}
+
+static const char kHeader[] =
+  "step,t,dt,mass,momentum_x,momentum_y,energy,d_mass,d_momentum_x,d_momentum_y,d_energy,wall\n";
+
+/* diagnostics.csv after a restart: the header and the complete rows up to the checkpoint's
+   step, in order; anything else (a row cut by a crash, rows past the checkpoint) goes. */
+static PetscErrorCode DiagnosticsResume(CsphOutput *o, const char *path, PetscInt step)
+{
+  FILE *old = fopen(path, "r");
+  char  line[1024], tmp[PETSC_MAX_PATH_LEN + 48];
+  FILE *f;
+  long  last = -1;
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
+  f = fopen(tmp, "w");
+  PetscCheck(f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write %s", tmp);
+  fprintf(f, "# csph diagnostics of case %s: totals over all particles (mass-weighted sums; E = e + |U|^2/2)\n",
+          o->name);
+  fprintf(f, "# d_* are drifts since t = 0: mass and energy relative to their initial value, momentum relative to "
+             "sqrt(2 M E0)\n");
+  fputs(kHeader, f);
+  while (old && fgets(line, sizeof(line), old)) {
+    long   st;
+    size_t len = strlen(line);
+    if (line[0] == '#' || !strcmp(line, kHeader)) continue;
+    if (len == 0 || line[len - 1] != '\n' || sscanf(line, "%ld,", &st) != 1 || st > step || st <= last) break;
+    fputs(line, f);
+    last = st;
+  }
+  if (old) fclose(old);
+  fclose(f);
+  PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s", tmp);
+  o->diag = fopen(path, "a");
+  PetscCheck(o->diag, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open %s", path);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphOutputPrepare(CsphOutput *o, PetscBool restarted, const CsphLoop *loop)
 {
   int  err = 0;
   char probe[PETSC_MAX_PATH_LEN + 32];
 
   PetscFunctionBegin;
-  if (sim->rank == 0) {
-    PetscCall(MkdirP(sim->outdir, &err));
+  if (o->rank == 0) {
+    PetscCall(MkdirP(o->outdir, &err));
     if (!err) {
       FILE *f;
-      PetscCall(PetscSNPrintf(probe, sizeof(probe), "%s/.csph_probe", sim->outdir));
+      PetscCall(PetscSNPrintf(probe, sizeof(probe), "%s/.csph_probe", o->outdir));
       f = fopen(probe, "w");
       if (!f) err = errno;
-      else { fclose(f); unlink(probe); }
+      else {
+        fclose(f);
+        unlink(probe);
+      }
     }
   }
-  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, sim->comm));
-  if (err) CsphInputError(sim->comm, "-csph_output: cannot write to '%s' (%s)", sim->outdir, strerror(err));
-  if (sim->rank == 0) {
+  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, o->comm));
+  if (err) CsphInputError(o->comm, "-csph_output: cannot write to '%s' (%s)", o->outdir, strerror(err));
+  if (o->rank == 0) {
     /* snapshots of an earlier run go; after a restart only those past the checkpoint */
-    DIR *d = opendir(sim->outdir);
+    DIR *d = opendir(o->outdir);
     if (d) {
       struct dirent *de;
       while ((de = readdir(d))) {
-        int k;
-        if (sscanf(de->d_name, "snap_%d.h5", &k) == 1 && (!sim->restarted || k >= sim->snap)) {
-          PetscCall(PetscSNPrintf(probe, sizeof(probe), "%s/%s", sim->outdir, de->d_name));
+        const int k = SnapshotIndex(de->d_name);
+        if (k >= 0 && (!restarted || k >= o->snap)) {
+          PetscCall(PetscSNPrintf(probe, sizeof(probe), "%s/%s", o->outdir, de->d_name));
           unlink(probe);
         }
       }
       closedir(d);
     }
-    PetscCall(PetscSNPrintf(probe, sizeof(probe), "%s/diagnostics.csv", sim->outdir));
-    if (sim->restarted) {
-      /* keep the rows up to the checkpoint's step, continue from there */
-      FILE *old = fopen(probe, "r");
-      char  line[1024];
-      sim->diag = fopen(probe, "r+");
-      if (old && sim->diag) {
-        long keep = 0;
-        while (fgets(line, sizeof(line), old)) {
-          long st;
-          if (line[0] == '#' || line[0] == 's' || (sscanf(line, "%ld,", &st) == 1 && st <= sim->loop.step)) keep = ftell(old);
-          else break;
-        }
-        fclose(old);
-        PetscCheck(!ftruncate(fileno(sim->diag), keep), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot truncate %s", probe);
-        fseek(sim->diag, 0, SEEK_END);
-        PetscFunctionReturn(0);
-      }
-      if (old) fclose(old);
-      if (sim->diag) fclose(sim->diag);
+    PetscCall(PetscSNPrintf(probe, sizeof(probe), "%s/diagnostics.csv", o->outdir));
+    if (restarted) PetscCall(DiagnosticsResume(o, probe, loop->step));
+    else {
+      o->diag = fopen(probe, "w");
+      PetscCheck(o->diag, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open %s", probe);
+      fprintf(o->diag,
+              "# csph diagnostics of case %s: totals over all particles (mass-weighted sums; E = e + |U|^2/2)\n",
+              o->name);
+      fprintf(o->diag, "# d_* are drifts since t = 0: mass and energy relative to their initial value, momentum "
+                       "relative to sqrt(2 M E0)\n");
+      fputs(kHeader, o->diag);
     }
-    sim->diag = fopen(probe, "w");
-    PetscCheck(sim->diag, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open %s", probe);
-    fprintf(sim->diag, "# csph diagnostics of case %s: totals over all particles (mass-weighted sums; E = e + |U|^2/2)\n", sim->name);
-    fprintf(sim->diag, "# d_* are drifts since t = 0: mass and energy relative to their initial value, momentum relative to sqrt(2 M E0)\n");
-    fprintf(sim->diag, "step,t,dt,mass,momentum_x,momentum_y,energy,d_mass,d_momentum_x,d_momentum_y,d_energy,wall\n");
   }
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode WriteXDMF(CsphSim *sim)
+/* The XDMF time series: every snapshot field of the table, position as the geometry. */
+static PetscErrorCode WriteXDMF(CsphOutput *o, PetscInt N, PetscInt bs)
 {
-  char  path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 48];
-  FILE *f;
-  const PetscInt N = sim->nglobal;
-  static const char *scal[] = {"density", "pressure", "internal_energy", "mass", "h"};
+  char               path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 48];
+  FILE              *f;
+  static const char *ntype[] = {"Float\" Precision=\"8", "Int\" Precision=\"4", "Int\" Precision=\"8"};
 
   PetscFunctionBegin;
-  if (sim->rank) PetscFunctionReturn(0);
-  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s.xmf", sim->outdir, sim->name));
+  if (o->rank) PetscFunctionReturn(0);
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s.xmf", o->outdir, o->name));
   PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
   f = fopen(tmp, "w");
   PetscCheck(f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write %s", tmp);
-  fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n <Domain>\n  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
-  for (PetscInt s = 0; s < sim->snap; s++) {
-    char h5[64];
-    PetscCall(PetscSNPrintf(h5, sizeof(h5), "snap_%04" PetscInt_FMT ".h5", s));
-    fprintf(f, "   <Grid Name=\"snap_%04d\" GridType=\"Uniform\">\n    <Time Value=\"%.17g\"/>\n", (int)s, (double)sim->snap_times[s]);
+  fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"2.0\">\n <Domain>\n  <Grid Name=\"particles\" "
+             "GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+  for (PetscInt s = 0; s < o->snap; s++) {
+    fprintf(f, "   <Grid Name=\"snap_%04d\" GridType=\"Uniform\">\n    <Time Value=\"%.17g\"/>\n", (int)s,
+            (double)o->snap_times[s]);
     fprintf(f, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%d\" NodesPerElement=\"1\"/>\n", (int)N);
-    fprintf(f, "    <Geometry GeometryType=\"XY\">\n     <DataItem Dimensions=\"%d 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:/position</DataItem>\n    </Geometry>\n", (int)N, h5);
-    fprintf(f, "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n     <DataItem Dimensions=\"%d 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:/velocity</DataItem>\n    </Attribute>\n", (int)N, h5);
-    for (size_t k = 0; k < sizeof(scal) / sizeof(scal[0]); k++)
-      fprintf(f, "    <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n     <DataItem Dimensions=\"%d\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:/%s</DataItem>\n    </Attribute>\n", scal[k], (int)N, h5, scal[k]);
-    fprintf(f, "    <Attribute Name=\"material\" AttributeType=\"Scalar\" Center=\"Node\">\n     <DataItem Dimensions=\"%d\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">%s:/material</DataItem>\n    </Attribute>\n", (int)N, h5);
-    fprintf(f, "    <Attribute Name=\"rank\" AttributeType=\"Scalar\" Center=\"Node\">\n     <DataItem Dimensions=\"%d\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">%s:/rank</DataItem>\n    </Attribute>\n", (int)N, h5);
-    fprintf(f, "    <Attribute Name=\"id\" AttributeType=\"Scalar\" Center=\"Node\">\n     <DataItem Dimensions=\"%d\" NumberType=\"Int\" Precision=\"8\" Format=\"HDF\">%s:/id</DataItem>\n    </Attribute>\n", (int)N, h5);
+    fprintf(f,
+            "    <Geometry GeometryType=\"%s\">\n     <DataItem Dimensions=\"%d %d\" NumberType=\"Float\" "
+            "Precision=\"8\" Format=\"HDF\">snap_%04d.h5:/position</DataItem>\n    </Geometry>\n",
+            CSPH_DIM == 2 ? "XY" : "XYZ", (int)N, CSPH_DIM, (int)s);
+    for (PetscInt k = 0; k < CsphNFields; k++) {
+      const CsphField *fd = &CsphFields[k];
+      const PetscInt   nc = CsphFieldComponents(fd, bs);
+      if (!(fd->flags & CSPH_FIELD_F_SNAPSHOT) || !strcmp(fd->name, "position")) continue;
+      fprintf(f, "    <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Node\">\n", fd->name,
+              nc == 1 ? "Scalar" : "Vector");
+      if (nc == 1)
+        fprintf(f, "     <DataItem Dimensions=\"%d\" NumberType=\"%s\" Format=\"HDF\">snap_%04d.h5:/%s</DataItem>\n",
+                (int)N, ntype[fd->h5], (int)s, fd->name);
+      else
+        fprintf(f, "     <DataItem Dimensions=\"%d %d\" NumberType=\"%s\" Format=\"HDF\">snap_%04d.h5:/%s</DataItem>\n",
+                (int)N, (int)nc, ntype[fd->h5], (int)s, fd->name);
+      fprintf(f, "    </Attribute>\n");
+    }
     fprintf(f, "   </Grid>\n");
   }
   fprintf(f, "  </Grid>\n </Domain>\n</Xdmf>\n");
@@ -129,127 +228,188 @@ static PetscErrorCode WriteXDMF(CsphSim *sim)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CsphOutputSnapshot(CsphSim *sim, PetscReal t, PetscInt step)
+/* Component c of field fd for local particle i (double) */
+static PetscReal FieldValue(const CsphField *fd, const CsphStateLayout *L, void *const sw[CSPH_NSWARMFIELDS],
+                            const PetscReal *rows, const CsphView *v, PetscMPIInt rank, PetscInt i, PetscInt c)
 {
-  CsphWork  *w = &sim->w;
-  PetscInt   n = w->nown;
-  PetscReal *st, *pos, *vel, *sc[5];
-  int       *mat, *rank;
-  long long *id;
-  char       path[PETSC_MAX_PATH_LEN + 32];
-  hid_t      file, fs1, fs2;
-  long long  stp = step;
-  PetscInt  *perm, *sid;
+  const PetscInt nc = CsphFieldComponents(fd, L->bs);
+  switch (fd->source) {
+  case CSPH_AT_SWARM: {
+    const PetscInt f = (PetscInt)(fd - CsphFields);
+    if (f == CSPH_FLD_STATE) return rows[i * L->bs + c];
+    return fd->type == PETSC_INT ? (PetscReal)((const PetscInt *)sw[f])[i * nc + c]
+                                 : ((const PetscReal *)sw[f])[i * nc + c];
+  }
+  case CSPH_AT_STATE: return rows[i * L->bs + L->block[fd->where].offset + c];
+  case CSPH_AT_VIEW: return (*(PetscReal *const *)((const char *)v + fd->where))[i];
+  case CSPH_AT_RECORD: return *(const PetscReal *)((const char *)&v->rec[i] + fd->where);
+  default: return (PetscReal)rank;
+  }
+}
+
+PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const PetscReal *rows, const CsphDeriveCtx *dctx,
+                                      PetscReal t, PetscInt step)
+{
+  const CsphStateLayout *L = &P->layout;
+  PetscInt               n, *perm, *sid, bad;
+  void                  *sw[CSPH_NSWARMFIELDS];
+  char                   path[PETSC_MAX_PATH_LEN + 32];
+  hid_t                  file;
+  long long              stp = step;
+  PetscReal              hmax;
+  CsphConstants          k;
+  void                  *buf;
 
   PetscFunctionBegin;
-  PetscCall(PetscLogEventBegin(sim->ev_output, 0, 0, 0, 0));
-  PetscCall(DMSwarmGetField(sim->sw, CSPH_FIELD_STATE, NULL, NULL, (void **)&st));
-  PetscCall(PetscArraycpy(w->st, st, (size_t)n * CSPH_NSTATE));
-  PetscCall(DMSwarmRestoreField(sim->sw, CSPH_FIELD_STATE, NULL, NULL, (void **)&st));
-  PetscCall(CsphDerive(sim, n));
-  PetscCall(PetscMalloc2(2 * n + 1, &pos, 2 * n + 1, &vel));
-  for (int k = 0; k < 5; k++) PetscCall(PetscMalloc1(n + 1, &sc[k]));
-  PetscCall(PetscMalloc3(n + 1, &mat, n + 1, &rank, n + 1, &id));
+  PetscCall(PetscLogEventBegin(o->ev, 0, 0, 0, 0));
+  PetscCall(DMSwarmGetLocalSize(P->sw, &n));
+  PetscCall(CsphParticlesGetFields(P, sw));
+  if (!rows) rows = (const PetscReal *)sw[CSPH_FLD_STATE];
+  k.mass = (PetscReal *)sw[CSPH_FLD_MASS];
+  k.rho0 = (PetscReal *)sw[CSPH_FLD_RHO0];
+  k.mat  = (PetscInt *)sw[CSPH_FLD_MATERIAL];
+  k.id   = (PetscInt *)sw[CSPH_FLD_ID];
+  PetscCall(CsphViewReserve(&o->view, n, PETSC_TRUE));
+  CsphDerive(dctx, n, 0, rows, &k, &o->view, o->view.rec, &hmax, &bad);
   PetscCall(PetscMalloc2(n + 1, &perm, n + 1, &sid));
   for (PetscInt i = 0; i < n; i++) perm[i] = i;
-  PetscCall(PetscSortIntWithPermutation(n, w->id, perm));
-  for (PetscInt k = 0; k < n; k++) {
-    const PetscInt  i = perm[k];
-    const CsphPart *p = &w->pu[i];
-    sid[k]            = w->id[i];
-    pos[2 * k] = p->x[0]; pos[2 * k + 1] = p->x[1];
-    vel[2 * k] = p->u[0]; vel[2 * k + 1] = p->u[1];
-    sc[0][k] = p->rho; sc[1][k] = p->P; sc[2][k] = w->e[i]; sc[3][k] = w->mass[i]; sc[4][k] = p->h;
-    mat[k] = (int)w->mat[i]; rank[k] = sim->rank; id[k] = w->id[i];
-  }
-  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/snap_%04" PetscInt_FMT ".h5", sim->outdir, sim->snap));
-  PetscCall(CsphH5Create(sim->comm, path, &file));
+  PetscCall(PetscSortIntWithPermutation(n, k.id, perm));
+  for (PetscInt i = 0; i < n; i++) sid[i] = k.id[perm[i]];
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/snap_%04" PetscInt_FMT ".h5", o->outdir, o->snap));
+  PetscCall(CsphH5Create(o->comm, path, &file));
   CsphH5Attr(file, "time", H5T_NATIVE_DOUBLE, &t);
   CsphH5Attr(file, "step", H5T_NATIVE_LLONG, &stp);
-  fs1 = CsphH5RowSpace(sid, n, 1, sim->nglobal);
-  fs2 = CsphH5RowSpace(sid, n, 2, sim->nglobal);
-  PetscCall(CsphH5WriteRows(file, "position", H5T_NATIVE_DOUBLE, fs2, pos, n, 2));
-  PetscCall(CsphH5WriteRows(file, "velocity", H5T_NATIVE_DOUBLE, fs2, vel, n, 2));
-  {
-    static const char *names[] = {"density", "pressure", "internal_energy", "mass", "h"};
-    for (int k = 0; k < 5; k++) PetscCall(CsphH5WriteRows(file, names[k], H5T_NATIVE_DOUBLE, fs1, sc[k], n, 1));
+  PetscCall(PetscMalloc(sizeof(double) * (size_t)(n * L->bs + 1), &buf));
+  for (PetscInt f = 0; f < CsphNFields; f++) {
+    const CsphField *fd = &CsphFields[f];
+    const PetscInt   nc = CsphFieldComponents(fd, L->bs);
+    if (!(fd->flags & CSPH_FIELD_F_SNAPSHOT)) continue;
+    for (PetscInt q = 0; q < n; q++)
+      for (PetscInt c = 0; c < nc; c++) {
+        const PetscReal val = FieldValue(fd, L, sw, rows, &o->view, o->rank, perm[q], c);
+        if (fd->h5 == CSPH_H5_DOUBLE) ((double *)buf)[q * nc + c] = val;
+        else if (fd->h5 == CSPH_H5_INT32) ((int *)buf)[q * nc + c] = (int)val;
+        else ((long long *)buf)[q * nc + c] = (long long)val;
+      }
+    PetscCall(CsphH5WriteField(file, fd, sid, n, nc, P->nglobal, buf));
   }
-  PetscCall(CsphH5WriteRows(file, "material", H5T_NATIVE_INT, fs1, mat, n, 1));
-  PetscCall(CsphH5WriteRows(file, "rank", H5T_NATIVE_INT, fs1, rank, n, 1));
-  PetscCall(CsphH5WriteRows(file, "id", H5T_NATIVE_LLONG, fs1, id, n, 1));
-  H5Sclose(fs1); H5Sclose(fs2);
-  PetscCall(CsphH5Commit(sim->comm, file, path));
+  PetscCall(PetscFree(buf));
+  PetscCall(CsphH5Commit(o->comm, file, path));
   PetscCall(PetscFree2(perm, sid));
-  PetscCall(PetscFree3(mat, rank, id));
-  for (int k = 0; k < 5; k++) PetscCall(PetscFree(sc[k]));
-  PetscCall(PetscFree2(pos, vel));
-  if (sim->snap >= sim->snap_cap) {
+  PetscCall(CsphParticlesRestoreFields(P, sw));
+  if (o->snap >= o->snap_cap) {
     PetscReal *nt;
-    sim->snap_cap = 2 * sim->snap_cap + 16;
-    PetscCall(PetscMalloc1(sim->snap_cap, &nt));
-    if (sim->snap) PetscCall(PetscArraycpy(nt, sim->snap_times, sim->snap));
-    PetscCall(PetscFree(sim->snap_times));
-    sim->snap_times = nt;
+    o->snap_cap = 2 * o->snap_cap + 16;
+    PetscCall(PetscMalloc1(o->snap_cap, &nt));
+    if (o->snap) PetscCall(PetscArraycpy(nt, o->snap_times, o->snap));
+    PetscCall(PetscFree(o->snap_times));
+    o->snap_times = nt;
   }
-  sim->snap_times[sim->snap++] = t;
-  PetscCall(WriteXDMF(sim));
-  PetscCall(PetscLogEventEnd(sim->ev_output, 0, 0, 0, 0));
+  o->snap_times[o->snap++] = t;
+  PetscCall(WriteXDMF(o, P->nglobal, L->bs));
+  PetscCall(PetscLogEventEnd(o->ev, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CsphOutputDiagnostics(CsphSim *sim, PetscReal t, PetscReal dt, PetscInt step)
+PetscErrorCode CsphOutputSnapshot(CsphOutput *o, CsphParticles *P, const CsphDeriveCtx *dctx, PetscReal t,
+                                  PetscInt step)
 {
-  CsphTotals     tt;
-  PetscReal     *st;
-  PetscLogDouble now;
+  return CsphOutputSnapshotRows(o, P, NULL, dctx, t, step);
+}
+
+PetscErrorCode CsphTotalsCompute(MPI_Comm comm, const CsphStateLayout *L, PetscInt n, const PetscReal *st,
+                                 const PetscReal *mass, CsphTotals *t)
+{
+  PetscReal s[CSPH_DIM + 2];
 
   PetscFunctionBegin;
-  PetscCall(DMSwarmGetField(sim->sw, CSPH_FIELD_STATE, NULL, NULL, (void **)&st));
-  PetscCall(CsphTotalsCompute(sim, st, &tt));
-  PetscCall(DMSwarmRestoreField(sim->sw, CSPH_FIELD_STATE, NULL, NULL, (void **)&st));
-  if (step == 0) sim->tot0 = tt;
-  sim->tot_last = tt;
-  PetscCall(PetscTime(&now));
-  if (sim->rank == 0 && sim->diag) {
-    const CsphTotals *t0 = &sim->tot0;
+  PetscCall(PetscArrayzero(s, CSPH_DIM + 2));
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal m = mass[i], *x = &st[i * L->bs];
+    s[0] += m;
+    for (int d = 0; d < CSPH_DIM; d++) s[1 + d] += m * x[L->u + d];
+    s[CSPH_DIM + 1] += m * (x[L->E] + (L->energy == CSPH_ENERGY_INTERNAL ? CsphStateKinetic(L, x) : 0.0));
+  }
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, s, CSPH_DIM + 2, MPIU_REAL, MPIU_SUM, comm));
+  t->mass = s[0];
+  for (int d = 0; d < CSPH_DIM; d++) t->mom[d] = s[1 + d];
+  t->energy = s[CSPH_DIM + 1];
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphOutputDiagnostics(CsphOutput *o, CsphParticles *P, PetscReal t, PetscReal dt, PetscInt step,
+                                     PetscLogDouble wall)
+{
+  CsphTotals tt;
+  PetscReal *st, *mass;
+  PetscInt   n;
+
+  PetscFunctionBegin;
+  PetscCall(DMSwarmGetLocalSize(P->sw, &n));
+  PetscCall(DMSwarmGetField(P->sw, CsphFields[CSPH_FLD_STATE].name, NULL, NULL, (void **)&st));
+  PetscCall(DMSwarmGetField(P->sw, CsphFields[CSPH_FLD_MASS].name, NULL, NULL, (void **)&mass));
+  PetscCall(CsphTotalsCompute(o->comm, &P->layout, n, st, mass, &tt));
+  PetscCall(DMSwarmRestoreField(P->sw, CsphFields[CSPH_FLD_MASS].name, NULL, NULL, (void **)&mass));
+  PetscCall(DMSwarmRestoreField(P->sw, CsphFields[CSPH_FLD_STATE].name, NULL, NULL, (void **)&st));
+  if (step == 0) o->tot0 = tt;
+  o->tot_last = tt;
+  if (o->rank == 0 && o->diag) {
+    const CsphTotals *t0 = &o->tot0;
     PetscReal         ps = PetscSqrtReal(2.0 * t0->mass * PetscAbsReal(t0->energy));
     if (ps == 0) ps = 1.0;
-    fprintf(sim->diag, "%" PetscInt_FMT ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.6e,%.6e,%.6e,%.6e,%.3f\n", step, (double)t, (double)dt, (double)tt.mass, (double)tt.mom[0], (double)tt.mom[1], (double)tt.energy,
-            (double)((tt.mass - t0->mass) / t0->mass), (double)((tt.mom[0] - t0->mom[0]) / ps), (double)((tt.mom[1] - t0->mom[1]) / ps), (double)(t0->energy != 0 ? (tt.energy - t0->energy) / PetscAbsReal(t0->energy) : tt.energy), now - sim->wall0);
+    fprintf(o->diag, "%" PetscInt_FMT ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.6e,%.6e,%.6e,%.6e,%.3f\n", step,
+            (double)t, (double)dt, (double)tt.mass, (double)tt.mom[0], (double)tt.mom[1], (double)tt.energy,
+            (double)((tt.mass - t0->mass) / t0->mass), (double)((tt.mom[0] - t0->mom[0]) / ps),
+            (double)((tt.mom[1] - t0->mom[1]) / ps),
+            (double)(t0->energy != 0 ? (tt.energy - t0->energy) / PetscAbsReal(t0->energy) : tt.energy), (double)wall);
   }
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CsphOutputFinish(CsphSim *sim, PetscReal t)
+PetscErrorCode CsphOutputFinish(CsphOutput *o, const CsphRunSummary *s)
 {
-  PetscLogDouble now;
-  char           path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 48];
+  char   path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 48];
+  double mem[2];
 
   PetscFunctionBegin;
-  double         mem[2];
-  PetscCall(PetscTime(&now));
-  sim->wall = now - sim->wall0;
   {
     /* memory per particle: growth of the peak resident set since start-up, summed over ranks */
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
-    mem[0] = 1024.0 * (double)ru.ru_maxrss - sim->rss0;
+    mem[0] = 1024.0 * (double)ru.ru_maxrss - o->rss0;
     mem[1] = 1024.0 * (double)ru.ru_maxrss;
-    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, mem, 2, MPI_DOUBLE, MPI_SUM, sim->comm));
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, mem, 2, MPI_DOUBLE, MPI_SUM, o->comm));
   }
-  if (sim->rank) PetscFunctionReturn(0);
-  if (sim->diag) { fclose(sim->diag); sim->diag = NULL; }
-  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/run.json", sim->outdir));
+  if (o->rank) PetscFunctionReturn(0);
+  if (o->diag) {
+    fclose(o->diag);
+    o->diag = NULL;
+  }
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/run.json", o->outdir));
   PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
   {
-    FILE           *f  = fopen(tmp, "w");
-    const CsphTotals *a = &sim->tot0, *b = &sim->tot_last;
+    FILE             *f = fopen(tmp, "w");
+    const CsphTotals *a = &o->tot0, *b = &o->tot_last;
     PetscCheck(f, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write %s", tmp);
-    fprintf(f, "{\n  \"status\": \"%s%s\",\n", sim->fail.set ? "failed: " : "finished", sim->fail.set ? sim->fail.what : "");
-    fprintf(f, "  \"case\": \"%s\",\n  \"geometry\": \"%s\",\n  \"scheme\": \"%s\",\n  \"kernel\": \"%s\",\n  \"particles\": %d,\n  \"ranks\": %d,\n  \"steps\": %d,\n", sim->name, CsphGeometryNames[sim->geom], sim->pair.name, sim->kernel.name, (int)sim->nglobal, (int)sim->size, (int)sim->steps);
-    fprintf(f, "  \"t_end\": %.17g,\n  \"wall_seconds\": %.6f,\n  \"snapshots\": %d,\n  \"energy_drift\": %.6e,\n  \"reference\": \"%s\",\n  \"xdmf\": \"%s.xmf\",\n", (double)t, (double)sim->wall, (int)sim->snap, (double)(a->energy != 0 ? (b->energy - a->energy) / PetscAbsReal(a->energy) : 0), sim->reference, sim->name);
-    fprintf(f, "  \"balance\": \"%s\",\n  \"imbalance_initial\": %.4f,\n  \"imbalance_final\": %.4f,\n  \"imbalance_max\": %.4f,\n  \"repartitions\": %d,\n", CsphBalanceNames[sim->halo.balance], (double)sim->halo.imbalance0, (double)sim->halo.imbalance, (double)sim->halo.imbalance_max, (int)sim->halo.repartitions);
-    fprintf(f, "  \"particle_steps_per_second_per_core\": %.6e,\n  \"peak_rss_bytes\": %.0f,\n  \"bytes_per_particle\": %.1f\n}\n", sim->wall > 0 ? (double)sim->nglobal * (sim->steps - sim->step0) / (sim->wall * sim->size) : 0.0, mem[1], mem[0] / (double)sim->nglobal);
+    fprintf(f, "{\n  \"status\": \"%s\",\n", s->status);
+    fprintf(f,
+            "  \"case\": \"%s\",\n  \"geometry\": \"%s\",\n  \"scheme\": \"%s\",\n  \"kernel\": \"%s\",\n  "
+            "\"particles\": %d,\n  \"ranks\": %d,\n  \"steps\": %d,\n",
+            o->name, s->geometry, s->scheme, s->kernel, (int)s->particles, (int)o->nranks, (int)s->steps);
+    fprintf(f,
+            "  \"t_end\": %.17g,\n  \"wall_seconds\": %.6f,\n  \"snapshots\": %d,\n  \"energy_drift\": %.6e,\n  "
+            "\"reference\": \"%s\",\n  \"xdmf\": \"%s.xmf\",\n",
+            (double)s->t, (double)s->wall, (int)o->snap,
+            (double)(a->energy != 0 ? (b->energy - a->energy) / PetscAbsReal(a->energy) : 0), o->reference, o->name);
+    fprintf(f,
+            "  \"balance\": \"%s\",\n  \"imbalance_initial\": %.4f,\n  \"imbalance_final\": %.4f,\n  "
+            "\"imbalance_max\": %.4f,\n  \"repartitions\": %d,\n",
+            s->balance, (double)s->imbalance0, (double)s->imbalance, (double)s->imbalance_max, (int)s->repartitions);
+    fprintf(f,
+            "  \"particle_steps_per_second_per_core\": %.6e,\n  \"peak_rss_bytes\": %.0f,\n  \"bytes_per_particle\": "
+            "%.1f\n}\n",
+            s->wall > 0 ? (double)s->particles * s->steps_segment / (s->wall * o->nranks) : 0.0, mem[1],
+            mem[0] / (double)s->particles);
     fclose(f);
   }
   PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s", tmp);

@@ -1,16 +1,43 @@
+/* Registry of smoothing kernels (include/csph/kernel.h). */
 #include <csph/kernel.h>
-#include <string.h>
+#include <csph/options.h>
 
-const char *CsphKernelNames[] = {"cubic", "wendland2", NULL};
+static PetscErrorCode CreateCubic(CsphKernel *k)
+{
+  k->name    = "cubic";
+  k->type    = CSPH_KERNEL_CUBIC;
+  k->sigma   = CSPH_DIM == 2 ? 10.0 / (7.0 * PETSC_PI) : 1.0 / PETSC_PI;
+  k->support = 2.0;
+  return 0;
+}
 
-PetscErrorCode CsphKernelFromName(const char *name, CsphKernel *k)
+static PetscErrorCode CreateWendland2(CsphKernel *k)
+{
+  k->name    = "wendland2";
+  k->type    = CSPH_KERNEL_WENDLAND2;
+  k->sigma   = CSPH_DIM == 2 ? 7.0 / (4.0 * PETSC_PI) : 21.0 / (16.0 * PETSC_PI);
+  k->support = 2.0;
+  return 0;
+}
+
+PetscFunctionList CsphKernelList = NULL;
+
+PetscErrorCode CsphKernelRegisterAll(void)
 {
   PetscFunctionBegin;
-  if (!strcmp(name, "cubic")) {
-    k->name = "cubic"; k->type = CSPH_KERNEL_CUBIC; k->sigma = 10.0 / (7.0 * PETSC_PI);
-  } else if (!strcmp(name, "wendland2")) {
-    k->name = "wendland2"; k->type = CSPH_KERNEL_WENDLAND2; k->sigma = 7.0 / (4.0 * PETSC_PI);
-  } else SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "-csph_kernel: unknown kernel '%s' (choices: cubic, wendland2)", name);
-  k->support = 2.0;
+  if (CsphKernelList) PetscFunctionReturn(0);
+  PetscCall(CsphRegister(&CsphKernelList, "cubic", CreateCubic));
+  PetscCall(CsphRegister(&CsphKernelList, "wendland2", CreateWendland2));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphKernelFromName(MPI_Comm comm, const char *name, CsphKernel *k)
+{
+  PetscErrorCode (*create)(CsphKernel *) = NULL;
+
+  PetscFunctionBegin;
+  PetscCall(CsphKernelRegisterAll());
+  PetscCall(CsphRegistryFind(comm, CsphKernelList, "-csph_kernel", name, (void (**)(void)) & create));
+  PetscCall((*create)(k));
   PetscFunctionReturn(0);
 }

@@ -1,26 +1,32 @@
 #include <csph/neighbours.h>
 
-PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride, PetscReal size, const PetscInt64 *key)
+PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride, PetscReal size,
+                                 const PetscInt64 *key)
 {
-  PetscReal lo[2] = {PETSC_MAX_REAL, PETSC_MAX_REAL}, hi[2] = {PETSC_MIN_REAL, PETSC_MIN_REAL};
-  PetscInt  ncell;
+  PetscReal lo[CSPH_DIM], hi[CSPH_DIM];
+  PetscInt  ncell = 1;
 
   PetscFunctionBegin;
+  for (int d = 0; d < CSPH_DIM; d++) {
+    lo[d] = PETSC_MAX_REAL;
+    hi[d] = PETSC_MIN_REAL;
+  }
   for (PetscInt i = 0; i < n; i++) {
-    for (int d = 0; d < 2; d++) {
+    for (int d = 0; d < CSPH_DIM; d++) {
       PetscReal v = x[i * stride + d];
       lo[d]       = PetscMin(lo[d], v);
       hi[d]       = PetscMax(hi[d], v);
     }
   }
-  if (n == 0) { lo[0] = lo[1] = 0; hi[0] = hi[1] = 0; }
+  if (n == 0)
+    for (int d = 0; d < CSPH_DIM; d++) lo[d] = hi[d] = 0;
   if (!(size > 0)) size = 1.0;
   cl->size = size;
-  for (int d = 0; d < 2; d++) {
+  for (int d = 0; d < CSPH_DIM; d++) {
     cl->lo[d] = PetscFloorReal(lo[d] / size) * size; /* anchored: the same cells on every rank */
     cl->nc[d] = (PetscInt)((hi[d] - cl->lo[d]) / size) + 1;
+    ncell *= cl->nc[d];
   }
-  ncell = cl->nc[0] * cl->nc[1];
   if (ncell + 1 > cl->cap_cells) {
     PetscCall(PetscFree(cl->start));
     cl->cap_cells = 2 * (ncell + 1);
@@ -34,11 +40,13 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
   /* counting sort by cell: stable, so equal inputs give equal orders */
   PetscCall(PetscArrayzero(cl->start, ncell + 1));
   for (PetscInt i = 0; i < n; i++) {
-    PetscInt cx = (PetscInt)((x[i * stride] - cl->lo[0]) / size), cy = (PetscInt)((x[i * stride + 1] - cl->lo[1]) / size);
-    cx          = PetscMin(cx, cl->nc[0] - 1);
-    cy          = PetscMin(cy, cl->nc[1] - 1);
-    cl->cell[i] = cy * cl->nc[0] + cx;
-    cl->start[cl->cell[i] + 1]++;
+    PetscInt c = 0;
+    for (int d = CSPH_DIM - 1; d >= 0; d--) {
+      PetscInt k = (PetscInt)((x[i * stride + d] - cl->lo[d]) / size);
+      c          = c * cl->nc[d] + PetscMin(k, cl->nc[d] - 1);
+    }
+    cl->cell[i] = c;
+    cl->start[c + 1]++;
   }
   for (PetscInt c = 0; c < ncell; c++) cl->start[c + 1] += cl->start[c];
   for (PetscInt i = 0; i < n; i++) cl->order[cl->start[cl->cell[i]]++] = i;
@@ -48,7 +56,10 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
     for (PetscInt c = 0; c < ncell; c++) {
       for (PetscInt i = cl->start[c] + 1; i < cl->start[c + 1]; i++) {
         PetscInt v = cl->order[i], j = i - 1;
-        while (j >= cl->start[c] && key[cl->order[j]] > key[v]) { cl->order[j + 1] = cl->order[j]; j--; }
+        while (j >= cl->start[c] && key[cl->order[j]] > key[v]) {
+          cl->order[j + 1] = cl->order[j];
+          j--;
+        }
         cl->order[j + 1] = v;
       }
     }

@@ -1,45 +1,65 @@
 /* Private: the cell walk shared by every pair pass. Visits each pair (i, j) of the cell-sorted
-   records within the kernel support once (half stencil: own cell, east, north-west, north,
-   north-east), skipping pairs of two ghosts, and calls fn with dx = x_i - x_j. fn is a
-   compile-time constant at every call site, so the compiler inlines it. */
+   records within the kernel support once (half stencil: own cell, then the neighbour cells of
+   larger index in the order below), skipping pairs of two ghosts, and calls fn with
+   dx = x_i - x_j. fn is a compile-time constant at every call site, so the compiler inlines it. */
 #ifndef CSPH_NEIGHBOURS_WALK_H
 #define CSPH_NEIGHBOURS_WALK_H
 #include <csph/neighbours.h>
 #include <csph/particles.h>
 
-typedef void (*CsphPairFn)(PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal hab, void *ctx);
+typedef void (*CsphPairFn)(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab,
+                           void *ctx);
 
-static inline void CsphCellPairs(const CsphPart *ps, PetscInt i0, PetscInt i1, PetscInt j0, PetscInt j1, PetscBool self, PetscInt nown, CsphPairFn fn, void *ctx)
+static inline void CsphCellPairs(const CsphPart *ps, PetscInt i0, PetscInt i1, PetscInt j0, PetscInt j1, PetscBool self,
+                                 PetscInt nown, CsphPairFn fn, void *ctx)
 {
   for (PetscInt i = i0; i < i1; i++) {
     const CsphPart *a      = &ps[i];
     const PetscBool aghost = a->src >= nown;
     for (PetscInt j = self ? i + 1 : j0; j < j1; j++) {
-      const CsphPart *b  = &ps[j];
-      const PetscReal dx = a->x[0] - b->x[0], dy = a->x[1] - b->x[1];
-      const PetscReal r2 = dx * dx + dy * dy, hab = 0.5 * (a->h + b->h);
+      const CsphPart *b = &ps[j];
+      PetscReal       dx[CSPH_DIM];
+      for (int d = 0; d < CSPH_DIM; d++) dx[d] = a->x[d] - b->x[d];
+      const PetscReal r2 = CsphDot(dx, dx), hab = 0.5 * (a->h + b->h);
       if (r2 >= 4.0 * hab * hab || r2 == 0.0) continue;
       if (aghost && b->src >= nown) continue;
-      fn(i, j, dx, dy, r2, hab, ctx);
+      fn(i, j, dx, r2, hab, ctx);
     }
   }
 }
 
+/* Half stencil: the neighbour cells after the own cell in the walk order (x fastest). */
+#if CSPH_DIM == 2
+#define CSPH_NHALF 4
+static const PetscInt CsphHalfStencil[CSPH_NHALF][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+#else
+#define CSPH_NHALF 13
+static const PetscInt CsphHalfStencil[CSPH_NHALF][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0}, {-1, -1, 1},
+                                                        {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
+                                                        {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
+#endif
+
 static inline void CsphCellWalk(const CsphCellList *cl, const CsphPart *ps, PetscInt nown, CsphPairFn fn, void *ctx)
 {
-  static const PetscInt off[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  const PetscInt        nx = cl->nc[0], ny = cl->nc[1];
-  for (PetscInt cy = 0; cy < ny; cy++) {
-    for (PetscInt cx = 0; cx < nx; cx++) {
-      const PetscInt c = cy * nx + cx, i0 = cl->start[c], i1 = cl->start[c + 1];
-      if (i0 == i1) continue;
-      CsphCellPairs(ps, i0, i1, 0, i1, PETSC_TRUE, nown, fn, ctx);
-      for (int k = 0; k < 4; k++) {
-        const PetscInt jx = cx + off[k][0], jy = cy + off[k][1];
-        if (jx < 0 || jx >= nx || jy >= ny) continue;
-        const PetscInt cn = jy * nx + jx;
-        CsphCellPairs(ps, i0, i1, cl->start[cn], cl->start[cn + 1], PETSC_FALSE, nown, fn, ctx);
+  PetscInt ncell = 1;
+  for (int d = 0; d < CSPH_DIM; d++) ncell *= cl->nc[d];
+  for (PetscInt c = 0; c < ncell; c++) {
+    const PetscInt i0 = cl->start[c], i1 = cl->start[c + 1];
+    if (i0 == i1) continue;
+    PetscInt idx[CSPH_DIM], rem = c;
+    for (int d = 0; d < CSPH_DIM; d++) {
+      idx[d] = rem % cl->nc[d];
+      rem /= cl->nc[d];
+    }
+    CsphCellPairs(ps, i0, i1, 0, i1, PETSC_TRUE, nown, fn, ctx);
+    for (int k = 0; k < CSPH_NHALF; k++) {
+      PetscInt cn = 0, ok = 1;
+      for (int d = CSPH_DIM - 1; d >= 0 && ok; d--) {
+        const PetscInt j = idx[d] + CsphHalfStencil[k][d];
+        ok               = j >= 0 && j < cl->nc[d];
+        cn               = cn * cl->nc[d] + j;
       }
+      if (ok) CsphCellPairs(ps, i0, i1, cl->start[cn], cl->start[cn + 1], PETSC_FALSE, nown, fn, ctx);
     }
   }
 }

@@ -1,7 +1,7 @@
 /* The gradient pass of MUSCL / kernel-gradient correction: L_a and the corrected gradients of
    rho, P, U for owned particles (one pair walk), then to the halo (PetscSF) and to mirror
    ghosts (reflected), so the force pass finds them for every particle it meets. */
-#include <csph/sim.h>
+#include <csph/rhs.h>
 #include "../neighbours/walk.h"
 
 typedef struct {
@@ -11,84 +11,66 @@ typedef struct {
   PetscReal       sigma;
 } GradCtx;
 
-static inline void PairGrad(PetscInt i, PetscInt j, PetscReal dx, PetscReal dy, PetscReal r2, PetscReal hab, void *vctx)
+static inline void PairGrad(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab,
+                            void *vctx)
 {
   GradCtx        *ctx = (GradCtx *)vctx;
   const CsphPart *a = &ctx->ps[i], *b = &ctx->ps[j];
   const PetscReal d = PetscSqrtReal(r2), q = d / hab;
   const PetscReal dw = CsphKerneldWq(ctx->kt, q);
-  const PetscReal gw = ctx->sigma * dw / (hab * hab * hab * d); /* grad_a W = gw (dx, dy) */
-  const PetscReal gx = gw * dx, gy = gw * dy;
+  const PetscReal gw = ctx->sigma * dw / (CsphHPowGrad(hab) * d); /* grad_a W = gw dx */
   const PetscReal Sa = a->V / a->r, Sb = b->V / b->r;
-  /* (x_b - x_a) = -(dx, dy); L += S grad W (x) (x_b - x_a); both particles get the same form */
-  const PetscReal lxx = -gx * dx, lxy = -gx * dy, lyy = -gy * dy;
-  const PetscReal dq[CSPH_NQ] = {b->rho - a->rho, b->P - a->P, b->u[0] - a->u[0], b->u[1] - a->u[1]};
+  PetscReal       g[CSPH_DIM], l[CSPH_NSYM], dq[CSPH_NQ];
   CsphGrad       *ga = &ctx->g[i], *gb = &ctx->g[j];
-  ga->Li[0] += Sb * lxx; ga->Li[1] += Sb * lxy; ga->Li[2] += Sb * lyy;
-  gb->Li[0] += Sa * lxx; gb->Li[1] += Sa * lxy; gb->Li[2] += Sa * lyy;
-  for (int k = 0; k < CSPH_NQ; k++) {
-    ga->g[k][0] += Sb * dq[k] * gx; ga->g[k][1] += Sb * dq[k] * gy;
-    gb->g[k][0] += Sa * dq[k] * gx; gb->g[k][1] += Sa * dq[k] * gy;
+
+  for (int k = 0; k < CSPH_DIM; k++) g[k] = gw * dx[k];
+  /* (x_b - x_a) = -dx; L += S grad W (x) (x_b - x_a); both particles get the same form */
+  for (int c = 0; c < CSPH_NSYM; c++) l[c] = -g[CsphSymRow(c)] * dx[CsphSymCol(c)];
+  dq[CSPH_Q_RHO] = b->rho - a->rho;
+  dq[CSPH_Q_P]   = b->P - a->P;
+  for (int k = 0; k < CSPH_DIM; k++) dq[CSPH_Q_U + k] = b->u[k] - a->u[k];
+  for (int c = 0; c < CSPH_NSYM; c++) {
+    ga->Li[c] += Sb * l[c];
+    gb->Li[c] += Sa * l[c];
   }
+  for (int k = 0; k < CSPH_NQ; k++)
+    for (int m = 0; m < CSPH_DIM; m++) {
+      ga->g[k][m] += Sb * dq[k] * g[m];
+      gb->g[k][m] += Sa * dq[k] * g[m];
+    }
 }
 
-/* Mirror image of a gradient record across dimension k: L^-1 -> R L^-1 R, scalar gradients
-   -> R g, velocity gradients G_ij = dU_i/dx_j -> R G R (R = diag with -1 at k). */
-static void Reflect(CsphGrad *g, PetscInt k)
+PetscErrorCode CsphRHSGradients(CsphRHS *r)
 {
-  g->Li[1] = -g->Li[1];
-  g->g[CSPH_Q_RHO][k] = -g->g[CSPH_Q_RHO][k];
-  g->g[CSPH_Q_P][k]   = -g->g[CSPH_Q_P][k];
-  for (int i = 0; i < 2; i++)
-    for (int j = 0; j < 2; j++)
-      if ((i == k) != (j == k)) g->g[CSPH_Q_UX + i][j] = -g->g[CSPH_Q_UX + i][j];
-}
-
-PetscErrorCode CsphGradients(CsphSim *sim)
-{
-  CsphWork *w = &sim->w;
-  CsphHalo *h = &sim->halo;
-  GradCtx   ctx;
+  const CsphRecords *rec = &r->rec;
+  GradCtx            ctx;
 
   PetscFunctionBegin;
-  PetscCall(PetscLogEventBegin(sim->ev_grad, 0, 0, 0, 0));
-  if (w->gcap < w->cap) {
-    PetscCall(PetscFree(w->gu));
-    PetscCall(PetscFree(w->gs));
-    w->gcap = w->cap;
-    PetscCall(PetscMalloc1(w->gcap, &w->gu));
-    PetscCall(PetscMalloc1(w->gcap, &w->gs));
-  }
-  PetscCall(PetscArrayzero(w->gs, w->nall));
-  ctx.ps = w->ps; ctx.g = w->gs; ctx.kt = sim->kernel.type; ctx.sigma = sim->kernel.sigma;
-  CsphCellWalk(&w->cl, w->ps, w->nown, PairGrad, &ctx);
+  PetscCall(PetscLogEventBegin(r->ev.grad, 0, 0, 0, 0));
+  PetscCall(PetscArrayzero(r->gs, rec->n));
+  ctx.ps    = r->ps;
+  ctx.g     = r->gs;
+  ctx.kt    = r->ph->kernel.type;
+  ctx.sigma = r->ph->kernel.sigma;
+  CsphCellWalk(&r->cl, r->ps, rec->nown, PairGrad, &ctx);
   /* owned: invert L (guarded), correct the gradients, store by particle index */
-  for (PetscInt k = 0; k < w->nall; k++) {
-    const PetscInt i = w->ps[k].src;
-    if (i >= w->nown) continue;
-    CsphGrad *raw = &w->gs[k], *out = &w->gu[i];
-    PetscReal Li[3];
-    CsphSymInverseClamped(raw->Li, sim->kgc_eig_min, Li);
-    for (int c = 0; c < 3; c++) out->Li[c] = Li[c];
-    for (int q = 0; q < CSPH_NQ; q++) {
-      out->g[q][0] = Li[0] * raw->g[q][0] + Li[1] * raw->g[q][1];
-      out->g[q][1] = Li[1] * raw->g[q][0] + Li[2] * raw->g[q][1];
-    }
+  for (PetscInt k = 0; k < rec->n; k++) {
+    const PetscInt i = r->ps[k].src;
+    if (i >= rec->nown) continue;
+    const CsphGrad *raw = &r->gs[k];
+    CsphGrad       *out = &r->gu[i];
+    CsphSymInverseClamped(raw->Li, r->ph->kgc_eig_min, out->Li);
+    for (int q = 0; q < CSPH_NQ; q++) CsphSymMult(out->Li, raw->g[q], out->g[q]);
   }
   /* halo, then mirrors (in creation order, so a corner ghost follows its source) */
-  if (h->grad_type == MPI_DATATYPE_NULL) {
-    PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)(sizeof(CsphGrad) / sizeof(PetscReal)), MPIU_REAL, &h->grad_type));
-    PetscCallMPI(MPI_Type_commit(&h->grad_type));
+  PetscCall(PetscLogEventBegin(r->ev.halo, 0, 0, 0, 0));
+  PetscCall(CsphHaloGrad(r->halo, r->gu, sizeof(CsphGrad)));
+  PetscCall(PetscLogEventEnd(r->ev.halo, 0, 0, 0, 0));
+  for (PetscInt m = rec->nown + rec->nhalo; m < rec->n; m++) {
+    r->gu[m] = r->gu[rec->msrc[m]];
+    CsphGradReflect(&r->gu[m], rec->mdim[m]);
   }
-  PetscCall(PetscLogEventBegin(sim->ev_halo, 0, 0, 0, 0));
-  PetscCall(PetscSFBcastBegin(h->sf, h->grad_type, w->gu, w->gu + w->nown, MPI_REPLACE));
-  PetscCall(PetscSFBcastEnd(h->sf, h->grad_type, w->gu, w->gu + w->nown, MPI_REPLACE));
-  PetscCall(PetscLogEventEnd(sim->ev_halo, 0, 0, 0, 0));
-  for (PetscInt m = w->nown + w->nhalo; m < w->nall; m++) {
-    w->gu[m] = w->gu[w->msrc[m]];
-    Reflect(&w->gu[m], w->mdim[m]);
-  }
-  for (PetscInt k = 0; k < w->nall; k++) w->gs[k] = w->gu[w->cl.order[k]];
-  PetscCall(PetscLogEventEnd(sim->ev_grad, 0, 0, 0, 0));
+  for (PetscInt k = 0; k < rec->n; k++) r->gs[k] = r->gu[r->cl.order[k]];
+  PetscCall(PetscLogEventEnd(r->ev.grad, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -1,16 +1,49 @@
+/* Registry of contact solvers (include/csph/riemann.h). */
 #include <csph/riemann.h>
-#include <string.h>
+#include <csph/options.h>
 
-/* Registry of contact solvers; issue 5 adds a shock-impedance variant here. */
-static void AcousticSolve(const CsphContactState *l, const CsphContactState *r, PetscReal *P, PetscReal *U) { CsphRiemannAcoustic(l, r, P, U); }
+static void AcousticSolve(const CsphContactState *l, const CsphContactState *r, PetscReal *P, PetscReal *U)
+{
+  CsphRiemannAcoustic(l, r, P, U);
+}
 
-static const CsphRiemann registry[] = {{"acoustic", AcousticSolve, PETSC_FALSE}, {"shock", AcousticSolve, PETSC_TRUE}};
-const char *CsphRiemannNames[] = {"acoustic", "shock", NULL};
+static PetscErrorCode CreateAcoustic(CsphRiemann *rs)
+{
+  rs->name     = "acoustic";
+  rs->solve    = AcousticSolve;
+  rs->shock    = PETSC_FALSE;
+  rs->acoustic = PETSC_TRUE;
+  return 0;
+}
 
-PetscErrorCode CsphRiemannFromName(const char *name, CsphRiemann *rs)
+/* the two-shock impedance, then the acoustic formula on the secant impedances */
+static PetscErrorCode CreateShock(CsphRiemann *rs)
+{
+  rs->name     = "shock";
+  rs->solve    = AcousticSolve;
+  rs->shock    = PETSC_TRUE;
+  rs->acoustic = PETSC_TRUE;
+  return 0;
+}
+
+PetscFunctionList CsphRiemannList = NULL;
+
+PetscErrorCode CsphRiemannRegisterAll(void)
 {
   PetscFunctionBegin;
-  for (size_t i = 0; i < sizeof(registry) / sizeof(registry[0]); i++)
-    if (!strcmp(name, registry[i].name)) { *rs = registry[i]; PetscFunctionReturn(0); }
-  SETERRQ(PETSC_COMM_WORLD, PETSC_ERR_USER_INPUT, "-csph_riemann: unknown contact solver '%s' (choices: acoustic, shock)", name);
+  if (CsphRiemannList) PetscFunctionReturn(0);
+  PetscCall(CsphRegister(&CsphRiemannList, "acoustic", CreateAcoustic));
+  PetscCall(CsphRegister(&CsphRiemannList, "shock", CreateShock));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphRiemannFromName(MPI_Comm comm, const char *name, CsphRiemann *rs)
+{
+  PetscErrorCode (*create)(CsphRiemann *) = NULL;
+
+  PetscFunctionBegin;
+  PetscCall(CsphRiemannRegisterAll());
+  PetscCall(CsphRegistryFind(comm, CsphRiemannList, "-csph_riemann", name, (void (**)(void)) & create));
+  PetscCall((*create)(rs));
+  PetscFunctionReturn(0);
 }

@@ -1,0 +1,71 @@
+/* Derived quantities of particles from their state rows, in separate steps (each a loop over
+   the particles): density and internal energy, EOS (per material over index lists), pair
+   records (kinematics), geometric measures (volume, radius), smoothing length, near-axis weight,
+   and the admissibility check. The RHS, the time-step estimate and the output each run them on
+   their own CsphView, so none borrows another's buffers. */
+#ifndef CSPH_DERIVE_H
+#define CSPH_DERIVE_H
+#include <csph/geometry.h>
+#include <csph/material.h>
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Constant per-particle fields (the CSPH_FIELD_F_HALO fields of the table), owned then halo */
+typedef struct {
+  PetscInt   cap;
+  PetscReal *mass, *rho0;
+  PetscInt  *mat, *id;
+} CsphConstants;
+/* Where the array of swarm field f sits in CsphConstants (0: not a constant) */
+PETSC_EXTERN const size_t CsphConstantsOffset[CSPH_NSWARMFIELDS];
+static inline void      **CsphConstantsArray(CsphConstants *k, PetscInt f)
+{
+  return (void **)((char *)k + CsphConstantsOffset[f]);
+}
+PETSC_EXTERN PetscErrorCode CsphConstantsReserve(CsphConstants *k, PetscInt n);
+PETSC_EXTERN PetscErrorCode CsphConstantsDestroy(CsphConstants *k);
+
+typedef struct {
+  PetscInt   cap;
+  PetscReal *rho, *e, *P, *c;
+  CsphPart  *rec;    /* pair records (allocated with CsphViewReserve(..., PETSC_TRUE)) */
+  PetscInt  *matidx; /* particles grouped by material */
+  PetscInt   matstart[CSPH_MAX_MATERIALS + 1];
+} CsphView;
+
+/* Everything the derivation reads besides the particles */
+typedef struct {
+  const CsphGeometry    *geom;
+  const CsphScheme      *scheme; /* as configured: its near-axis switch */
+  const CsphMaterials   *mats;
+  const CsphStateLayout *layout;
+  PetscReal              eta, h_max, axis_zone, axis_blend;
+} CsphDeriveCtx;
+
+PETSC_EXTERN PetscErrorCode CsphViewReserve(CsphView *v, PetscInt n, PetscBool records);
+PETSC_EXTERN PetscErrorCode CsphViewDestroy(CsphView *v);
+
+/* The steps */
+PETSC_EXTERN void      CsphDeriveDensityEnergy(const CsphStateLayout *L, PetscInt n, const PetscReal *st,
+                                               const PetscReal *rho0, PetscReal *rho, PetscReal *e);
+PETSC_EXTERN void      CsphDeriveEOS(const CsphMaterials *mats, PetscInt n, const PetscInt *mat, CsphView *v);
+PETSC_EXTERN void      CsphDeriveRecords(const CsphStateLayout *L, PetscInt n, const PetscReal *st, const CsphView *v,
+                                         const PetscInt *mat, CsphPart *rec);
+PETSC_EXTERN void      CsphDeriveMeasures(const CsphGeometry *geom, PetscInt n, const PetscReal *mass, CsphPart *rec);
+PETSC_EXTERN PetscReal CsphDeriveSmoothing(const CsphGeometry *geom, PetscReal eta, PetscReal h_max, PetscInt n,
+                                           CsphPart *rec);
+/* Local index of the lowest-id inadmissible particle among the first n (-1: none): rho > 0,
+   c^2 >= 0 (the EOS flags c = -1), inside the geometry (r > 0), a finite state */
+PETSC_EXTERN PetscInt CsphDeriveFirstInadmissible(const CsphStateLayout *L, PetscInt n, const PetscReal *st,
+                                                  const CsphView *v, const CsphPart *rec, const PetscInt *id);
+
+/* All steps for n particles, of which the first nown are checked; returns the largest h and
+   the first inadmissible owned particle (-1: none). rec: v->rec or the caller's records. */
+PETSC_EXTERN void CsphDerive(const CsphDeriveCtx *ctx, PetscInt n, PetscInt nown, const PetscReal *st,
+                             const CsphConstants *k, CsphView *v, CsphPart *rec, PetscReal *hmax, PetscInt *bad);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

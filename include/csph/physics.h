@@ -1,0 +1,42 @@
+/* The physics of a run, chosen per scene from the options through the registries: geometry,
+   scheme (pair factor), contact solver, kernel, reconstruction and correction, materials. This
+   is all the RHS reads besides the particles. */
+#ifndef CSPH_PHYSICS_H
+#define CSPH_PHYSICS_H
+#include <csph/geometry.h>
+#include <csph/kernel.h>
+#include <csph/riemann.h>
+#include <csph/reconstruct.h>
+#include <csph/material.h>
+#include <csph/derive.h>
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+  const CsphGeometry *geom;
+  CsphScheme          scheme; /* as configured */
+  const CsphScheme   *pair;   /* used by the pair loop (the geometry's choice) */
+  CsphRiemann         riemann;
+  CsphKernel          kernel;
+  CsphLimiter         limiter;
+  PetscInt            reconstruction, correction; /* CSPH_RECON_*, CSPH_CORR_* */
+  PetscReal           eta, h_max, axis_zone, axis_blend, kgc_eig_min, shock_s;
+  CsphEnergyForm      energy;
+  CsphMaterials       mats;
+} CsphPhysics;
+
+PETSC_EXTERN PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph);
+PETSC_EXTERN PetscErrorCode CsphPhysicsDestroy(CsphPhysics *ph);
+/* What the derivation steps need (include/csph/derive.h) */
+PETSC_EXTERN void CsphPhysicsDeriveCtx(const CsphPhysics *ph, const CsphStateLayout *L, CsphDeriveCtx *ctx);
+/* Gradient pass needed (MUSCL or correction) */
+static inline PetscBool CsphPhysicsGradients(const CsphPhysics *ph)
+{
+  return (PetscBool)(ph->reconstruction != CSPH_RECON_NONE || ph->correction != CSPH_CORR_NONE);
+}
+
+#ifdef __cplusplus
+}
+#endif
+#endif

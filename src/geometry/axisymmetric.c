@@ -1,0 +1,62 @@
+/* Axisymmetric (r-z) geometry: particles are tori of mass m at radius r (docs/method.md sec. 2),
+   every 1/r and hoop term of the talk's scheme is here (eqs. 12-14; docs/method-notes.md 2-4). */
+#include <csph/geometry.h>
+
+static PetscReal Radius(const PetscReal x[CSPH_DIM])
+{
+  return x[0];
+}
+/* h = eta sqrt(S), S = V/r the cross-section in the r-z half-plane */
+static PetscReal Size(PetscReal V, PetscReal r)
+{
+  return PetscSqrtReal(V / r);
+}
+/* a torus of unit cross-section at radius r holds 2 pi r of volume */
+static PetscReal Measure(const PetscReal x[CSPH_DIM])
+{
+  return 2.0 * PETSC_PI * x[0];
+}
+static const CsphScheme *PairScheme(const CsphScheme *configured)
+{
+  return configured;
+}
+
+/* Conservative schemes switch to parshikov2000 near the axis (docs/method.md sec. 3-4) */
+static void AxisWeight(const CsphScheme *s, PetscReal zone, PetscReal blend, PetscInt n, CsphPart *p)
+{
+  for (PetscInt i = 0; i < n; i++) p[i].beta = s->conservative ? CsphAxisWeight(p[i].r, p[i].h, zone, blend) : 0.0;
+}
+
+/* Hoop terms of eqs. 12-14, blended with beta near the axis (docs/method-notes.md 4). */
+static void Sources(const CsphSourceCtx *ctx, PetscInt n, const CsphPart *pu, PetscReal *F)
+{
+  const CsphStateLayout *L = ctx->layout;
+  for (PetscInt i = 0; i < n; i++) {
+    const CsphPart *p  = &pu[i];
+    PetscReal      *f  = &F[i * L->bs];
+    const PetscReal ir = 1.0 / p->r, ur = p->u[0];
+    const PetscReal w0 = ctx->scheme->conservative ? p->beta : 1.0; /* weight of the f = 1 scheme */
+    f[L->eps] += ur * ir;
+    f[L->u] += (1.0 - w0) * p->P / p->rho * ir;
+    f[L->E] -= w0 * p->P * ur / p->rho * ir;
+  }
+}
+
+/* A ghost torus across the axis keeps the cross-section S of its source at its own radius:
+   V = S r' (docs/method-notes.md 4) */
+static void Mirror(PetscInt k, CsphPart *g)
+{
+  if (k != 0) return;
+  const PetscReal rg = PetscAbsReal(g->x[0]);
+  g->V *= rg / g->r;
+  g->r = rg;
+}
+
+static const CsphGeometry axisymmetric = {"axisymmetric", 2.0 * PETSC_PI, PETSC_TRUE, Radius,  Size,
+                                          Measure,        PairScheme,     AxisWeight, Sources, Mirror};
+
+PetscErrorCode CsphGeometryGet_Axisymmetric(const CsphGeometry **g)
+{
+  *g = &axisymmetric;
+  return 0;
+}

@@ -1,0 +1,146 @@
+/* The derivation steps of include/csph/derive.h. */
+#include <csph/derive.h>
+#include <stddef.h>
+
+const size_t CsphConstantsOffset[CSPH_NSWARMFIELDS] = {0, offsetof(CsphConstants, mass), offsetof(CsphConstants, rho0),
+                                                       offsetof(CsphConstants, mat), offsetof(CsphConstants, id)};
+
+PetscErrorCode CsphConstantsReserve(CsphConstants *k, PetscInt n)
+{
+  PetscFunctionBegin;
+  if (n <= k->cap) PetscFunctionReturn(0);
+  PetscCall(CsphConstantsDestroy(k));
+  k->cap = n + n / 8 + 64;
+  for (PetscInt f = 0; f < CSPH_NSWARMFIELDS; f++)
+    if (CsphConstantsOffset[f])
+      PetscCall(PetscMalloc(CsphFieldBytes(&CsphFields[f]) * (size_t)k->cap, CsphConstantsArray(k, f)));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphConstantsDestroy(CsphConstants *k)
+{
+  PetscFunctionBegin;
+  for (PetscInt f = 0; f < CSPH_NSWARMFIELDS; f++)
+    if (CsphConstantsOffset[f]) PetscCall(PetscFree(*CsphConstantsArray(k, f)));
+  k->cap = 0;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphViewReserve(CsphView *v, PetscInt n, PetscBool records)
+{
+  PetscFunctionBegin;
+  if (n <= v->cap && (!records || v->rec)) PetscFunctionReturn(0);
+  PetscCall(CsphViewDestroy(v));
+  v->cap = n + n / 8 + 64;
+  PetscCall(PetscMalloc5(v->cap, &v->rho, v->cap, &v->e, v->cap, &v->P, v->cap, &v->c, v->cap, &v->matidx));
+  if (records) PetscCall(PetscMalloc1(v->cap, &v->rec));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphViewDestroy(CsphView *v)
+{
+  PetscFunctionBegin;
+  if (v->cap) PetscCall(PetscFree5(v->rho, v->e, v->P, v->c, v->matidx));
+  PetscCall(PetscFree(v->rec));
+  v->cap = 0;
+  PetscFunctionReturn(0);
+}
+
+/* rho = rho0 exp(-eps); e from the energy slot (E - |U|^2/2 in the total form). */
+void CsphDeriveDensityEnergy(const CsphStateLayout *L, PetscInt n, const PetscReal *st, const PetscReal *rho0,
+                             PetscReal *rho, PetscReal *e)
+{
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal *s = &st[i * L->bs];
+    const PetscReal  k = CsphStateKinetic(L, s);
+    rho[i]             = rho0[i] * PetscExpReal(-s[L->eps]);
+    e[i]               = L->energy == CSPH_ENERGY_INTERNAL ? s[L->E] : s[L->E] - k;
+    /* E - |U|^2/2 of a cold gas (e = 0) carries the round-off of E's pair sums, of order
+       1e-13 |U|^2 after a few steps: below 1e-10 of the kinetic energy it is taken as 0 */
+    if (e[i] < 0 && e[i] > -1e-10 * k) e[i] = 0;
+  }
+}
+
+/* Groups the particles by material, then one EOS call per material over its index list. */
+void CsphDeriveEOS(const CsphMaterials *mats, PetscInt n, const PetscInt *mat, CsphView *v)
+{
+  PetscInt *start = v->matstart, pos[CSPH_MAX_MATERIALS];
+  for (PetscInt m = 0; m <= mats->nmat; m++) start[m] = 0;
+  for (PetscInt i = 0; i < n; i++) start[mat[i] + 1]++;
+  for (PetscInt m = 0; m < mats->nmat; m++) start[m + 1] += start[m];
+  for (PetscInt m = 0; m < mats->nmat; m++) pos[m] = start[m];
+  for (PetscInt i = 0; i < n; i++) v->matidx[pos[mat[i]]++] = i;
+  for (PetscInt m = 0; m < mats->nmat; m++) {
+    const CsphMaterial *mm = &mats->mat[m];
+    mm->ops.eval(mm, start[m + 1] - start[m], v->matidx + start[m], v->rho, v->e, v->P, v->c);
+  }
+}
+
+/* Position, velocity, rho, P, impedance Z = rho c, index and material of each record. */
+void CsphDeriveRecords(const CsphStateLayout *L, PetscInt n, const PetscReal *st, const CsphView *v,
+                       const PetscInt *mat, CsphPart *rec)
+{
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal *s = &st[i * L->bs];
+    CsphPart        *p = &rec[i];
+    for (int d = 0; d < CSPH_DIM; d++) {
+      p->x[d] = s[L->x + d];
+      p->u[d] = s[L->u + d];
+    }
+    p->rho = v->rho[i];
+    p->P   = v->P[i];
+    p->Z   = v->rho[i] * v->c[i];
+    p->src = i;
+    p->mat = mat[i];
+  }
+}
+
+/* Volume V = m/(g rho) and radius of each record (geometry). */
+void CsphDeriveMeasures(const CsphGeometry *geom, PetscInt n, const PetscReal *mass, CsphPart *rec)
+{
+  const PetscReal g = geom->g;
+  for (PetscInt i = 0; i < n; i++) {
+    CsphPart *p = &rec[i];
+    p->V        = mass[i] / (g * p->rho);
+    p->r        = geom->radius(p->x);
+  }
+}
+
+/* h = min(eta size(V, r), h_max) (2-D: size = sqrt of the cross-section); returns the largest. */
+PetscReal CsphDeriveSmoothing(const CsphGeometry *geom, PetscReal eta, PetscReal h_max, PetscInt n, CsphPart *rec)
+{
+  PetscReal hmax = 0.0;
+  for (PetscInt i = 0; i < n; i++) {
+    CsphPart *p = &rec[i];
+    p->h        = PetscMin(eta * geom->size(p->V, p->r), h_max);
+    hmax        = PetscMax(hmax, p->h);
+  }
+  return hmax;
+}
+
+PetscInt CsphDeriveFirstInadmissible(const CsphStateLayout *L, PetscInt n, const PetscReal *st, const CsphView *v,
+                                     const CsphPart *rec, const PetscInt *id)
+{
+  PetscInt bad = -1;
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal *s   = &st[i * L->bs];
+    PetscReal        sum = 0.0; /* a NaN anywhere in the state reaches rho, c or this sum */
+    for (PetscInt k = 0; k < L->bs; k++)
+      if (k != L->eps) sum += s[k];
+    if (!(v->rho[i] > 0 && v->c[i] >= 0 && rec[i].r > 0 && !PetscIsInfOrNanReal(sum)) && (bad < 0 || id[i] < id[bad]))
+      bad = i;
+  }
+  return bad;
+}
+
+void CsphDerive(const CsphDeriveCtx *ctx, PetscInt n, PetscInt nown, const PetscReal *st, const CsphConstants *k,
+                CsphView *v, CsphPart *rec, PetscReal *hmax, PetscInt *bad)
+{
+  CsphDeriveDensityEnergy(ctx->layout, n, st, k->rho0, v->rho, v->e);
+  CsphDeriveEOS(ctx->mats, n, k->mat, v);
+  CsphDeriveRecords(ctx->layout, n, st, v, k->mat, rec);
+  CsphDeriveMeasures(ctx->geom, n, k->mass, rec);
+  *hmax = CsphDeriveSmoothing(ctx->geom, ctx->eta, ctx->h_max, n, rec);
+  ctx->geom->axis_weight(ctx->scheme, ctx->axis_zone, ctx->axis_blend, n, rec);
+  *bad = CsphDeriveFirstInadmissible(ctx->layout, nown, st, v, rec, k->id);
+}

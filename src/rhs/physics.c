@@ -1,0 +1,94 @@
+/* Physics options: every choice through its registry (include/csph/physics.h). */
+#include <csph/physics.h>
+#include <csph/options.h>
+
+PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
+{
+  char     name[64];
+  PetscInt energy                               = CSPH_ENERGY_TOTAL;
+  PetscErrorCode (*gget)(const CsphGeometry **) = NULL;
+  PetscErrorCode (*screate)(CsphScheme *)       = NULL;
+  PetscErrorCode (*rcreate)(CsphRiemann *)      = NULL;
+  PetscErrorCode (*kcreate)(CsphKernel *)       = NULL;
+  PetscErrorCode (*lcreate)(CsphLimiter *)      = NULL;
+
+  PetscFunctionBegin;
+  PetscCall(CsphGeometryRegisterAll());
+  PetscCall(CsphSchemeRegisterAll());
+  PetscCall(CsphRiemannRegisterAll());
+  PetscCall(CsphKernelRegisterAll());
+  PetscCall(CsphLimiterRegisterAll());
+  PetscOptionsBegin(comm, NULL, "csph physics", "csph");
+  PetscCall(CsphOptionsRegistry("-csph_geometry", "Geometry", CsphGeometryList,
+                                CSPH_DIM == 2 ? "axisymmetric" : "cartesian3d", name, sizeof(name), &gget));
+  PetscCall((*gget)(&ph->geom));
+  PetscCall(CsphOptionsRegistry("-csph_scheme", "Contact scheme (pair factor of eqs. 12-14)", CsphSchemeList,
+                                "harmonic", name, sizeof(name), &screate));
+  PetscCall((*screate)(&ph->scheme));
+  ph->pair = ph->geom->pair_scheme(&ph->scheme);
+  PetscCall(CsphOptionsRegistry("-csph_riemann",
+                                "Contact solver: acoustic, shock (two-shock: impedance rho (c + s w) on each wave that "
+                                "compresses, w its velocity jump)",
+                                CsphRiemannList, "acoustic", name, sizeof(name), &rcreate));
+  PetscCall((*rcreate)(&ph->riemann));
+  PetscCall(CsphOptionsReal("-csph_shock_s",
+                            "Slope s of the shock Hugoniot U_s = c + s u_p (-csph_riemann shock); 0: the material's "
+                            "own (gamma + 1)/2 for a gas",
+                            0.0, &ph->shock_s, CSPH_NONNEGATIVE, NULL));
+  PetscCall(
+    CsphOptionsRegistry("-csph_kernel", "Smoothing kernel", CsphKernelList, "cubic", name, sizeof(name), &kcreate));
+  PetscCall((*kcreate)(&ph->kernel));
+  PetscCall(CsphOptionsReal("-csph_eta", "Smoothing length factor: h = eta sqrt(S), S the particle cross-section", 1.2,
+                            &ph->eta, CSPH_RANGE(0.5, 4.0, PETSC_TRUE, PETSC_TRUE), NULL));
+  PetscCall(CsphOptionsReal("-csph_h_max",
+                            "Largest smoothing length (near-vacuum particles would otherwise reach everything)",
+                            PETSC_MAX_REAL, &ph->h_max, CSPH_POSITIVE, NULL));
+  PetscCall(CsphOptionsReal("-csph_axis_zone",
+                            "Near-axis zone r < zone h where parshikov2000 is used (units of h; >= 2, the kernel "
+                            "support, so axis ghosts only meet the parshikov2000 scheme)",
+                            3.0, &ph->axis_zone, CSPH_RANGE(2.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));
+  PetscCall(CsphOptionsReal("-csph_axis_blend",
+                            "Width of the blend from parshikov2000 to the conservative scheme (units of h)", 1.0,
+                            &ph->axis_blend, CSPH_POSITIVE, NULL));
+  /* defaults: MUSCL + correction, the most accurate per unit run time (docs/results.md) */
+  ph->reconstruction = CSPH_RECON_MUSCL;
+  PetscCall(CsphOptionsChoice("-csph_reconstruction",
+                              "Contact states: particle values (first order) or MUSCL at the pair midpoint",
+                              CsphReconstructionNames, &ph->reconstruction, NULL));
+  PetscCall(CsphOptionsRegistry("-csph_limiter", "MUSCL slope limiter", CsphLimiterList, "vanleer", name, sizeof(name),
+                                &lcreate));
+  PetscCall((*lcreate)(&ph->limiter));
+  ph->correction = CSPH_CORR_KGC;
+  PetscCall(CsphOptionsChoice("-csph_correction", "Kernel-gradient correction of the contact scheme (eqs. 15-17)",
+                              CsphCorrectionNames, &ph->correction, NULL));
+  PetscCall(CsphOptionsReal("-csph_kgc_eig_min",
+                            "Smallest eigenvalue of the correction matrix L before inversion (free-surface guard)",
+                            0.25, &ph->kgc_eig_min, CSPH_RANGE(0.0, 1.0, PETSC_TRUE, PETSC_FALSE), NULL));
+  PetscCall(CsphOptionsChoice(
+    "-csph_energy",
+    "Energy variable of the state: total (exactly conserved) or internal (positive for cold and near-vacuum gas)",
+    CsphEnergyNames, &energy, NULL));
+  ph->energy = (CsphEnergyForm)energy;
+  PetscOptionsEnd();
+  PetscCall(CsphMaterialsSetFromOptions(comm, ph->shock_s, &ph->mats));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphPhysicsDestroy(CsphPhysics *ph)
+{
+  PetscFunctionBegin;
+  PetscCall(CsphMaterialsDestroy(&ph->mats));
+  PetscFunctionReturn(0);
+}
+
+void CsphPhysicsDeriveCtx(const CsphPhysics *ph, const CsphStateLayout *L, CsphDeriveCtx *ctx)
+{
+  ctx->geom       = ph->geom;
+  ctx->scheme     = &ph->scheme;
+  ctx->mats       = &ph->mats;
+  ctx->layout     = L;
+  ctx->eta        = ph->eta;
+  ctx->h_max      = ph->h_max;
+  ctx->axis_zone  = ph->axis_zone;
+  ctx->axis_blend = ph->axis_blend;
+}

@@ -1,0 +1,243 @@
+/* The right-hand side of the particle ODE system (include/csph/rhs.h). */
+#include <csph/rhs.h>
+#include "../neighbours/walk.h"
+
+PetscErrorCode CsphRHSCreate(MPI_Comm comm, const CsphPhysics *ph, const CsphDomain *dom, const CsphStateLayout *L,
+                             CsphHalo *halo, CsphRHS *r)
+{
+  static PetscBool     registered = PETSC_FALSE;
+  static CsphRHSEvents ev;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(r, sizeof(*r)));
+  if (!registered) { /* once per process, however many simulations it makes */
+    PetscClassId cid;
+    PetscCall(PetscClassIdRegister("csph RHS", &cid));
+    PetscCall(PetscLogEventRegister("csphRHS", cid, &ev.rhs));
+    PetscCall(PetscLogEventRegister("csphHalo", cid, &ev.halo));
+    PetscCall(PetscLogEventRegister("csphDerive", cid, &ev.derive));
+    PetscCall(PetscLogEventRegister("csphNeighbours", cid, &ev.neigh));
+    PetscCall(PetscLogEventRegister("csphGradients", cid, &ev.grad));
+    PetscCall(PetscLogEventRegister("csphPairs", cid, &ev.pairs));
+    registered = PETSC_TRUE;
+  }
+  r->comm = comm;
+  r->ph   = ph;
+  r->dom  = dom;
+  r->L    = L;
+  r->halo = halo;
+  r->ev   = ev;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphRHSDestroy(CsphRHS *r)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(r->st));
+  PetscCall(CsphConstantsDestroy(&r->k));
+  PetscCall(CsphViewDestroy(&r->view));
+  PetscCall(CsphRecordsDestroy(&r->rec));
+  PetscCall(PetscFree2(r->ps, r->acc));
+  PetscCall(PetscFree2(r->gu, r->gs));
+  PetscCall(CsphCellListDestroy(&r->cl));
+  r->cap = 0;
+  PetscFunctionReturn(0);
+}
+
+/* Arrays for n owned + halo particles, and for nall records with mirror ghosts. */
+static PetscErrorCode Reserve(CsphRHS *r, PetscInt n, PetscInt nall)
+{
+  PetscFunctionBegin;
+  if (n > r->view.cap || !r->st) {
+    PetscCall(CsphViewReserve(&r->view, n, PETSC_FALSE));
+    PetscCall(PetscFree(r->st));
+    PetscCall(PetscMalloc1((size_t)r->view.cap * r->L->bs, &r->st));
+  }
+  PetscCall(CsphRecordsReserve(&r->rec, nall));
+  if (nall > r->cap) {
+    PetscCall(PetscFree2(r->ps, r->acc));
+    PetscCall(PetscFree2(r->gu, r->gs));
+    r->cap = r->rec.cap;
+    PetscCall(PetscMalloc2(r->cap, &r->ps, r->cap, &r->acc));
+    PetscCall(PetscMalloc2(r->cap, &r->gu, r->cap, &r->gs));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphFailureAgree(MPI_Comm comm, const CsphStateLayout *L, PetscInt bad, const PetscReal *st,
+                                const CsphView *v, const PetscInt *id, PetscReal t, const char *what, CsphFailure *f,
+                                PetscBool *any)
+{
+  PetscInt  mine = bad >= 0 ? id[bad] : PETSC_MAX_INT, gid;
+  PetscReal buf[2 * CSPH_DIM + 4];
+
+  PetscFunctionBegin;
+  PetscCall(MPIU_Allreduce(&mine, &gid, 1, MPIU_INT, MPI_MIN, comm));
+  *any = (PetscBool)(gid != PETSC_MAX_INT);
+  if (!*any) PetscFunctionReturn(0);
+  PetscCall(PetscArrayzero(buf, 2 * CSPH_DIM + 4));
+  if (bad >= 0 && mine == gid) {
+    const PetscReal *s   = &st[bad * L->bs];
+    PetscReal        sum = 0.0;
+    for (PetscInt k = 0; k < L->bs; k++) sum += s[k];
+    for (int d = 0; d < CSPH_DIM; d++) {
+      buf[d]            = s[L->x + d];
+      buf[CSPH_DIM + d] = s[L->u + d];
+    }
+    buf[2 * CSPH_DIM]     = v->rho[bad];
+    buf[2 * CSPH_DIM + 1] = v->e[bad];
+    buf[2 * CSPH_DIM + 2] = v->P[bad];
+    buf[2 * CSPH_DIM + 3] = !(v->rho[bad] > 0) ? 1 : (v->c[bad] < 0 ? 2 : (PetscIsInfOrNanReal(sum) ? 3 : 4));
+  }
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, buf, 2 * CSPH_DIM + 4, MPIU_REAL, MPIU_SUM, comm));
+  f->set = PETSC_TRUE;
+  f->id  = gid;
+  f->t   = t;
+  for (int d = 0; d < CSPH_DIM; d++) {
+    f->x[d] = buf[d];
+    f->u[d] = buf[CSPH_DIM + d];
+  }
+  f->rho = buf[2 * CSPH_DIM];
+  f->e   = buf[2 * CSPH_DIM + 1];
+  f->P   = buf[2 * CSPH_DIM + 2];
+  if (what) PetscCall(PetscStrncpy(f->what, what, sizeof(f->what)));
+  else {
+    static const char *why[] = {"", "non-positive density", "negative squared sound speed (internal energy too low)",
+                                "non-finite state", "particle on or across the axis"};
+    PetscCall(PetscStrncpy(f->what, why[(int)buf[2 * CSPH_DIM + 3]], sizeof(f->what)));
+  }
+  PetscFunctionReturn(0);
+}
+
+/* Every pair of owned and halo particles within the support must have been in reach of the
+   halo when it was built: two particles approach by at most twice the largest displacement
+   since, so support h_max + 2 max|x - x0| must not pass the reach along any coordinate the
+   halo covers (other ranks' cells, or periodic images). Also agrees on h_max (one reduction). */
+static PetscErrorCode HaloReach(CsphRHS *r, PetscInt n, const PetscReal *X, PetscReal hmax, PetscBool *ok)
+{
+  const CsphStateLayout *L    = r->L;
+  PetscReal              v[2] = {hmax, 0.0}, cover = PETSC_MAX_REAL;
+  PetscMPIInt            size;
+
+  PetscFunctionBegin;
+  if (r->x0)
+    for (PetscInt i = 0; i < n; i++) {
+      PetscReal dx[CSPH_DIM];
+      for (int d = 0; d < CSPH_DIM; d++) dx[d] = X[i * L->bs + L->x + d] - r->x0[i * L->bs + L->x + d];
+      v[1] = PetscMax(v[1], CsphDot(dx, dx));
+    }
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, v, 2, MPIU_REAL, MPIU_MAX, r->comm));
+  r->hmax = v[0];
+  PetscCallMPI(MPI_Comm_size(r->comm, &size));
+  for (int d = 0; d < CSPH_DIM; d++)
+    if (size > 1 || CsphDomainPeriodic(r->dom, d)) cover = PetscMin(cover, r->halo->kreach[d]);
+  *ok = (PetscBool)(r->ph->kernel.support * v[0] + 2.0 * PetscSqrtReal(v[1]) <= cover);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
+{
+  const CsphStateLayout *L  = r->L;
+  const CsphPhysics     *ph = r->ph;
+  const PetscInt         n = r->halo->nown, nh = r->halo->nleaf;
+  CsphDeriveCtx          dctx;
+  PetscReal              hmax;
+  PetscInt               bad;
+  PetscBool              any, reach = PETSC_TRUE;
+
+  PetscFunctionBegin;
+  PetscCall(PetscLogEventBegin(r->ev.rhs, 0, 0, 0, 0));
+  PetscCall(Reserve(r, n + nh, n + nh));
+  PetscCall(PetscArraycpy(r->st, X, (size_t)n * L->bs));
+  PetscCall(PetscLogEventBegin(r->ev.halo, 0, 0, 0, 0));
+  PetscCall(CsphHaloState(r->halo, L, X, r->st + (size_t)n * L->bs));
+  PetscCall(PetscLogEventEnd(r->ev.halo, 0, 0, 0, 0));
+  PetscCall(PetscLogEventBegin(r->ev.derive, 0, 0, 0, 0));
+  CsphPhysicsDeriveCtx(ph, L, &dctx);
+  CsphDerive(&dctx, n + nh, n, r->st, &r->k, &r->view, r->rec.p, &hmax, &bad);
+  r->rec.nown  = n;
+  r->rec.nhalo = nh;
+  PetscCall(PetscLogEventEnd(r->ev.derive, 0, 0, 0, 0));
+  PetscCall(CsphFailureAgree(r->comm, L, bad, r->st, &r->view, r->k.id, r->t, NULL, &r->fail, &any));
+  if (!any) {
+    PetscCall(HaloReach(r, n, X, hmax, &reach));
+    if (!reach) {
+      r->fail.set = PETSC_TRUE;
+      r->fail.id  = -1;
+      r->fail.t   = r->t;
+      PetscCall(PetscStrncpy(r->fail.what,
+                             "smoothing lengths outgrew the halo within one step (lower -csph_cfl or cap -csph_h_max)",
+                             sizeof(r->fail.what)));
+      any = PETSC_TRUE;
+    }
+  }
+  if (any) { /* collective: every rank returns F = 0 and the TS rejects the stage */
+    PetscCall(PetscArrayzero(F, (size_t)n * L->bs));
+    PetscCall(PetscLogEventEnd(r->ev.rhs, 0, 0, 0, 0));
+    PetscFunctionReturn(0);
+  }
+  for (PetscInt i = 0; i < n + nh; i++)
+    r->rec.key[i] = CsphRecordKey(r->k.id[i], i < n ? CsphImageCode((PetscInt[CSPH_DIM]){0}) : r->halo->scode[i - n]);
+  PetscCall(CsphAddMirrors(r->dom, ph->geom, L, ph->kernel.support * r->hmax, &r->rec));
+  PetscCall(Reserve(r, n + nh, r->rec.n));
+  PetscCall(CsphRHSNeighbours(r));
+  if (CsphPhysicsGradients(ph)) PetscCall(CsphRHSGradients(r));
+  PetscCall(CsphRHSPairs(r));
+  for (PetscInt k = 0; k < r->rec.n; k++) {
+    const PetscInt i = r->ps[k].src;
+    if (i >= n) continue;
+    PetscReal *f = &F[i * L->bs];
+    for (int d = 0; d < CSPH_DIM; d++) {
+      f[L->x + d] = r->ps[k].u[d];
+      f[L->u + d] = r->acc[k].du[d];
+    }
+    f[L->eps] = r->acc[k].deps;
+    f[L->E]   = r->acc[k].dE;
+    for (PetscInt c = L->E + 1; c < L->bs; c++) f[c] = 0.0; /* optional blocks: their physics adds to them */
+  }
+  {
+    const CsphSourceCtx sctx = {&ph->scheme, L};
+    ph->geom->sources(&sctx, n, r->rec.p, F);
+  }
+  if (L->energy == CSPH_ENERGY_INTERNAL)
+    for (PetscInt i = 0; i < n; i++)
+      F[i * L->bs + L->E] -= CsphDot(&X[i * L->bs + L->u], &F[i * L->bs + L->u]); /* de = dE - U.dU */
+  PetscCall(PetscLogEventEnd(r->ev.rhs, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+/* Cell lists over owned + halo + mirror records, and the cell-sorted copy the passes walk. */
+PetscErrorCode CsphRHSNeighbours(CsphRHS *r)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscLogEventBegin(r->ev.neigh, 0, 0, 0, 0));
+  PetscCall(CsphCellListBuild(&r->cl, r->rec.n, &r->rec.p[0].x[0], (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal)),
+                              r->ph->kernel.support * r->hmax, r->rec.key));
+  for (PetscInt k = 0; k < r->rec.n; k++) r->ps[k] = r->rec.p[r->cl.order[k]];
+  PetscCall(PetscLogEventEnd(r->ev.neigh, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+typedef struct {
+  const CsphPart *ps;
+  CsphPairVisitor fn;
+  void           *ctx;
+} VisitCtx;
+
+static void Visit(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab, void *vctx)
+{
+  VisitCtx *c = (VisitCtx *)vctx;
+  (void)dx;
+  (void)r2;
+  (void)hab;
+  c->fn(&c->ps[i], &c->ps[j], c->ctx);
+}
+
+PetscErrorCode CsphRHSVisitPairs(CsphRHS *r, CsphPairVisitor fn, void *ctx)
+{
+  VisitCtx c = {r->ps, fn, ctx};
+
+  PetscFunctionBegin;
+  CsphCellWalk(&r->cl, r->ps, r->rec.nown, Visit, &c);
+  PetscFunctionReturn(0);
+}

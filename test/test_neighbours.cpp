@@ -1,0 +1,135 @@
+// The pair search against brute force: every pair within the kernel support (owned, halo,
+// periodic images, mirror ghosts of walls and the axis, corners) is visited exactly once, on
+// any number of ranks.
+#include "helpers.hpp"
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace {
+struct Image {
+  double    x[CSPH_DIM], h;
+  long long key;
+};
+typedef std::vector<std::pair<long long, long long>> Pairs; // (owned id, neighbour key)
+
+void Visitor(const CsphPart *a, const CsphPart *b, void *ctx)
+{
+  auto          *c   = (std::pair<Pairs *, CsphSim *> *)ctx;
+  const CsphRHS &rhs = c->second->rhs;
+  const PetscInt n   = rhs.rec.nown;
+  if (a->src < n) c->first->push_back({rhs.k.id[a->src], rhs.rec.key[b->src]});
+  if (b->src < n) c->first->push_back({rhs.k.id[b->src], rhs.rec.key[a->src]});
+}
+
+// Every particle of every rank, its periodic images and the mirror ghosts of those within reach
+std::vector<Image> AllImages(CsphSim *sim)
+{
+  const CsphDomain   &dom = sim->dom;
+  const PetscInt      n   = NOwn(sim);
+  std::vector<double> mine;
+  for (PetscInt i = 0; i < n; i++) {
+    const CsphPart &p = Rec(sim, i);
+    for (int d = 0; d < CSPH_DIM; d++) mine.push_back(p.x[d]);
+    mine.push_back(p.h);
+    mine.push_back((double)Id(sim, i));
+  }
+  int cnt = (int)mine.size(), size;
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  std::vector<int> counts(size), displ(size, 0);
+  MPI_Allgather(&cnt, 1, MPI_INT, counts.data(), 1, MPI_INT, PETSC_COMM_WORLD);
+  for (int r = 1; r < size; r++) displ[r] = displ[r - 1] + counts[r - 1];
+  std::vector<double> all(displ[size - 1] + counts[size - 1]);
+  MPI_Allgatherv(mine.data(), cnt, MPI_DOUBLE, all.data(), counts.data(), displ.data(), MPI_DOUBLE, PETSC_COMM_WORLD);
+  std::vector<Image> img;
+  for (size_t q = 0; q < all.size(); q += CSPH_DIM + 2) {
+    const PetscInt id = (PetscInt)all[q + CSPH_DIM + 1];
+    PetscInt       s[CSPH_DIM];
+    for (int k = 0; k < (CSPH_DIM == 2 ? 9 : 27); k++) { // shifts in -1..1 along periodic sides
+      bool ok = true;
+      for (int d = 0, kk = k; d < CSPH_DIM; d++, kk /= 3) {
+        s[d] = kk % 3 - 1;
+        ok   = ok && (s[d] == 0 || CsphDomainPeriodic(&dom, d));
+      }
+      if (!ok) continue;
+      Image m;
+      for (int d = 0; d < CSPH_DIM; d++) m.x[d] = all[q + d] + s[d] * (dom.hi[d] - dom.lo[d]);
+      m.h   = all[q + CSPH_DIM];
+      m.key = CsphRecordKey(id, CsphImageCode(s));
+      img.push_back(m);
+    }
+  }
+  const double reach = sim->ph.kernel.support * sim->rhs.hmax;
+  for (int k = 0; k < CSPH_DIM; k++)
+    for (int side = 0; side < 2; side++) {
+      if (!CsphDomainMirror(&dom, k, side)) continue;
+      const double wall = side ? dom.hi[k] : dom.lo[k];
+      const size_t n0   = img.size();
+      for (size_t q = 0; q < n0; q++) {
+        if (!(std::fabs(img[q].x[k] - wall) < reach)) continue;
+        Image m = img[q];
+        m.x[k]  = 2.0 * wall - m.x[k];
+        m.key += 1 << k;
+        img.push_back(m);
+      }
+    }
+  return img;
+}
+
+// Moves particles off the lattice and varies h (through eps) so the search sees every case
+void Jitter(CsphSim *sim, double dx)
+{
+  State       s = GetState(sim);
+  const Slots S(sim);
+  for (PetscInt i = 0; i < s.n; i++) {
+    PetscReal *x = &s.x[i * S.bs];
+    x[S.x] += 0.3 * dx * Hash(Id(sim, i), 5);
+    x[S.y] += 0.3 * dx * Hash(Id(sim, i), 6);
+    x[S.eps] = 0.4 * Hash(Id(sim, i), 7);
+  }
+  RestoreState(sim, s);
+}
+} // namespace
+
+TEST_CASE("every pair within the kernel support is visited once (periodic sides, walls, axis, corners)", "[neighbours]")
+{
+  const char *kBase =
+    " -csph_materials gas -csph_progress 0 -csph_dx 0.02 -csph_nbodies 1 -csph_body0_rho 1 -csph_body0_p 1";
+  for (const char *scene :
+       {" -csph_geometry planar -csph_domain 0,0.4,0,0.3 -csph_bc_xlo periodic -csph_bc_xhi periodic"
+        " -csph_bc_ylo wall -csph_bc_yhi wall -csph_body0_box 0,0.4,0,0.3",
+        " -csph_geometry planar -csph_domain 0,0.3,0,0.3 -csph_bc_xlo wall -csph_bc_xhi wall"
+        " -csph_bc_ylo wall -csph_bc_yhi wall -csph_body0_box 0,0.3,0,0.3",
+        " -csph_geometry axisymmetric -csph_domain 0,0.3,0,0.2 -csph_bc_xhi wall -csph_bc_ylo periodic"
+        " -csph_bc_yhi periodic -csph_body0_box 0,0.3,0,0.2"}) {
+    CsphSim *sim = MakeSim(std::string(kBase) + scene);
+    REQUIRE(sim);
+    Jitter(sim, 0.02);
+    Rhs(sim); // records, mirrors and cell lists of this state
+    Pairs                         visited, expected;
+    std::pair<Pairs *, CsphSim *> ctx(&visited, sim);
+    REQUIRE(CsphRHSVisitPairs(&sim->rhs, Visitor, &ctx) == 0);
+    const std::vector<Image> img = AllImages(sim);
+    for (PetscInt i = 0; i < NOwn(sim); i++) {
+      const CsphPart &a              = Rec(sim, i);
+      const PetscInt  zero[CSPH_DIM] = {0};
+      const long long self           = CsphRecordKey(Id(sim, i), CsphImageCode(zero));
+      for (const Image &b : img) {
+        if (b.key == self) continue;
+        PetscReal dx[CSPH_DIM];
+        for (int d = 0; d < CSPH_DIM; d++) dx[d] = a.x[d] - b.x[d];
+        const double r2 = CsphDot(dx, dx), hab = 0.5 * (a.h + b.h);
+        if (r2 < 4.0 * hab * hab && r2 != 0.0) expected.push_back({Id(sim, i), b.key});
+      }
+    }
+    std::sort(visited.begin(), visited.end());
+    std::sort(expected.begin(), expected.end());
+    long long nv = (long long)visited.size(), ne = (long long)expected.size(), dup = 0;
+    for (size_t q = 1; q < visited.size(); q++) dup += visited[q] == visited[q - 1];
+    INFO(scene << ": " << nv << " visits, " << ne << " pairs by brute force, " << dup << " duplicates");
+    CHECK(dup == 0);
+    CHECK(visited == expected);
+    CHECK(ne > 0);
+    CsphSimDestroy(&sim);
+  }
+}

@@ -1,0 +1,179 @@
+// Unit tests of the small pieces: limiters, the EOS round trip, the guarded symmetric inverse,
+// the self-image gradient law, the state layout and the field table.
+#include <catch2/catch.hpp>
+#include "helpers.hpp"
+#include <cmath>
+
+TEST_CASE("limiters: zero at extrema, bounded by the data, symmetric, exact on linear data", "[units]")
+{
+  CsphLimiter l;
+  for (const char *name : {"minmod", "vanleer", "mc"}) {
+    REQUIRE(CsphLimiterFromName(PETSC_COMM_WORLD, name, &l) == 0);
+    INFO(name);
+    for (double d : {-2.0, -0.3, 0.0, 0.5, 1.0, 3.0})
+      for (double D : {-1.5, -0.2, 0.0, 0.4, 1.0, 2.5}) {
+        const double v = l.f(d, D);
+        if (d * D <= 0) CHECK(v == 0.0); // an extremum: no slope (TVD)
+        else {
+          CHECK(v * D > 0);                                                         // same sign as the data
+          CHECK(std::fabs(v) <= 2 * std::fmin(std::fabs(d), std::fabs(D)) + 1e-15); // the TVD region
+          CHECK(l.f(-d, -D) == Approx(-v).epsilon(1e-15));                          // odd
+        }
+      }
+    CHECK(l.f(0.7, 0.7) == Approx(0.7).epsilon(1e-15)); // linear data: the slope itself
+  }
+  CHECK(CsphLimiterFromName(PETSC_COMM_WORLD, "superbee", &l) == CSPH_ERR_INPUT);
+}
+
+TEST_CASE("stiffened-gas EOS: energy(rho, P) round trip, sound speed, its lowest pressure and shock slope", "[units]")
+{
+  PetscOptionsClear(nullptr);
+  PetscOptionsInsertString(
+    nullptr, "-csph_materials water,air -csph_material_water_eos stiffened -csph_material_water_gamma 4.4 "
+             "-csph_material_water_pinf 6e8 -csph_material_air_gamma 1.4");
+  CsphMaterials m;
+  REQUIRE(CsphMaterialsSetFromOptions(PETSC_COMM_WORLD, 0.0, &m) == 0);
+  REQUIRE(m.nmat == 2);
+  const double gamma[2] = {4.4, 1.4}, pinf[2] = {6e8, 0};
+  for (int k = 0; k < 2; k++) {
+    for (double rho : {1.0, 1000.0})
+      for (double P : {1e5, 3e9}) {
+        double e = m.mat[k].ops.energy(&m.mat[k], rho, P), P2, c;
+        CsphMaterialEval(&m.mat[k], rho, e, &P2, &c);
+        CHECK(P2 == Approx(P).epsilon(1e-14));
+        CHECK(c == Approx(std::sqrt(gamma[k] * (P + pinf[k]) / rho)).epsilon(1e-14));
+      }
+    CHECK(m.pmin[k] == -pinf[k]);
+    CHECK(m.shock_s[k] == Approx(0.5 * (gamma[k] + 1)).epsilon(1e-15)); // exact strong-shock limit
+  }
+  double P, c;
+  CsphMaterialEval(&m.mat[1], 1.0, -1.0, &P, &c); // e < 0 for a gas: c^2 < 0, flagged
+  CHECK(c == -1.0);
+  // the pair table: MUSCL only within a material; the contact floor is the larger lowest pressure
+  CHECK(m.pair[0 * CSPH_MAX_MATERIALS + 0].reconstruct);
+  CHECK(!m.pair[0 * CSPH_MAX_MATERIALS + 1].reconstruct);
+  CHECK(m.pair[0 * CSPH_MAX_MATERIALS + 1].pfloor == 0.0);
+  CHECK(m.pair[0 * CSPH_MAX_MATERIALS + 0].pfloor == -6e8);
+  CsphMaterialsDestroy(&m);
+}
+
+TEST_CASE("Tait EOS: P(rho0) = 0, c^2 = dP/drho by finite differences, tension capped at the cut-off", "[units]")
+{
+  PetscOptionsClear(nullptr);
+  // liquid tin near its melting point (../shared/docs/materials.md): rho0 6980, n 7, B 6.05 GPa
+  PetscOptionsInsertString(nullptr, "-csph_materials tin -csph_material_tin_eos tait -csph_material_tin_rho0 6980 "
+                                    "-csph_material_tin_B 6.05e9 -csph_material_tin_n 7 -csph_material_tin_pcut -1e9");
+  CsphMaterials m;
+  REQUIRE(CsphMaterialsSetFromOptions(PETSC_COMM_WORLD, 0.0, &m) == 0);
+  double P, c, Pp, Pm, cc;
+  CsphMaterialEval(&m.mat[0], 6980, 0, &P, &c);
+  CHECK(P == 0.0);
+  CHECK(c == Approx(std::sqrt(7 * 6.05e9 / 6980)).epsilon(1e-14)); // c0 = 2462 m/s
+  for (double rho : {6900.0, 7200.0, 8000.0}) {
+    const double h = 1e-4 * rho;
+    CsphMaterialEval(&m.mat[0], rho + h, 0, &Pp, &cc);
+    CsphMaterialEval(&m.mat[0], rho - h, 0, &Pm, &cc);
+    CsphMaterialEval(&m.mat[0], rho, 123.0, &P, &c);           // barotropic: e does not matter
+    CHECK(c * c == Approx((Pp - Pm) / (2 * h)).epsilon(1e-7)); // central difference error O(h^2)
+  }
+  CsphMaterialEval(&m.mat[0], 5000, 0, &P, &c);
+  CHECK(P == -1e9);
+  CHECK(m.pmin[0] == -1e9);
+  CHECK(m.shock_s[0] == Approx(2.0)); // (1 + n)/4
+  CsphMaterialsDestroy(&m);
+}
+
+// L = R diag(l1, l2) R^T
+static void SymFromEig(double l1, double l2, double th, PetscReal L[3])
+{
+  const double c = std::cos(th), s = std::sin(th);
+  L[0] = l1 * c * c + l2 * s * s;
+  L[1] = (l1 - l2) * c * s;
+  L[2] = l1 * s * s + l2 * c * c;
+}
+
+TEST_CASE("guarded symmetric inverse: exact above the guard, eigenvalues raised to it below", "[units]")
+{
+  for (double th : {0.0, 0.3, 1.1, 2.0}) {
+    PetscReal L[3], Li[3], ref[3];
+    SymFromEig(1.3, 0.6, th, L); // both eigenvalues above emin = 0.25: the plain inverse
+    CsphSymInverseClamped(L, 0.25, Li);
+    SymFromEig(1 / 1.3, 1 / 0.6, th, ref);
+    for (int k = 0; k < 3; k++) CHECK(Li[k] == Approx(ref[k]).margin(1e-14));
+    SymFromEig(1.3, 0.05, th, L); // the small one (a free surface) raised to 0.25 along its eigenvector
+    CsphSymInverseClamped(L, 0.25, Li);
+    SymFromEig(1 / 1.3, 1 / 0.25, th, ref);
+    for (int k = 0; k < 3; k++) CHECK(Li[k] == Approx(ref[k]).margin(1e-13));
+    SymFromEig(0.1, 0.05, th, L); // both below: emin I
+    CsphSymInverseClamped(L, 0.25, Li);
+    CHECK(Li[0] == Approx(4).epsilon(1e-14));
+    CHECK(Li[1] == Approx(0).margin(1e-14));
+    CHECK(Li[2] == Approx(4).epsilon(1e-14));
+  }
+}
+
+TEST_CASE("self-image gradient: plain above the peak, continuous there, growing as q_peak/q below", "[units]")
+{
+  for (const char *name : {"cubic", "wendland2"}) {
+    CsphKernel k;
+    REQUIRE(CsphKernelFromName(PETSC_COMM_WORLD, name, &k) == 0);
+    const double h = 0.7, qp = CsphKernelQPeak(k.type);
+    INFO(name);
+    for (double q : {1.0, 1.5, 1.9})
+      CHECK(CsphKernelGradSelfImage(k.type, k.sigma, q * h, h) == CsphKernelGrad(k.type, k.sigma, q * h, h));
+    const double peak = CsphKernelGrad(k.type, k.sigma, qp * h, h);
+    CHECK(CsphKernelGradSelfImage(k.type, k.sigma, qp * h * (1 - 1e-9), h) == Approx(peak).epsilon(1e-8));
+    for (double q : {0.5 * qp, 0.1 * qp, 1e-3 * qp})
+      CHECK(CsphKernelGradSelfImage(k.type, k.sigma, q * h, h) == Approx(peak * qp / q).epsilon(1e-13));
+    // the plain kernel's |W'| is largest at q_peak (the law continues it from there)
+    for (double q = 0.02; q < 2; q += 0.02)
+      CHECK(std::fabs(CsphKernelGrad(k.type, k.sigma, q * h, h)) <= std::fabs(peak) * (1 + 1e-12));
+  }
+}
+
+TEST_CASE("state layout: a gas run carries position, velocity, eps, energy only; tolerances per unit", "[units]")
+{
+  CsphStateLayout L;
+  REQUIRE(CsphStateLayoutSetUp(&L, CSPH_ENERGY_TOTAL, nullptr) == 0);
+  CHECK(L.bs == 2 * CSPH_DIM + 2);
+  CHECK(L.stress == -1);
+  CHECK(L.plastic == -1);
+  CsphStateNeeds needs = {CSPH_NSYM, PETSC_TRUE};
+  REQUIRE(CsphStateLayoutSetUp(&L, CSPH_ENERGY_INTERNAL, &needs) == 0);
+  CHECK(L.bs == 2 * CSPH_DIM + 2 + CSPH_NSYM + 1);
+  CHECK(L.stress == 2 * CSPH_DIM + 2);
+  Vec va, vr;
+  VecCreateSeq(PETSC_COMM_SELF, 2 * L.bs, &va);
+  VecDuplicate(va, &vr);
+  const CsphScales s = {1e-3, 5e3, 1e11}; // mm, km/s, 100 GPa
+  REQUIRE(CsphStateTolerances(&L, &s, 1e-4, 1e-5, va, vr) == 0);
+  const PetscScalar *a;
+  VecGetArrayRead(va, &a);
+  CHECK(a[L.bs + L.x] == Approx(1e-7));     // metres
+  CHECK(a[L.u + 1] == Approx(0.5));         // m/s
+  CHECK(a[L.eps] == Approx(1e-4));          // dimensionless
+  CHECK(a[L.E] == Approx(1e-4 * 25e6));     // J/kg
+  CHECK(a[L.bs + L.stress] == Approx(1e7)); // Pa
+  VecRestoreArrayRead(va, &a);
+  VecDestroy(&va);
+  VecDestroy(&vr);
+}
+
+TEST_CASE("field table: the swarm fields come first, every snapshot field is in the XDMF", "[units]")
+{
+  for (PetscInt f = 0; f < CSPH_NSWARMFIELDS; f++) CHECK(CsphFields[f].source == CSPH_AT_SWARM);
+  for (PetscInt f = CSPH_NSWARMFIELDS; f < CsphNFields; f++) CHECK(CsphFields[f].source != CSPH_AT_SWARM);
+  CHECK(std::string(CsphFields[CSPH_FLD_ID].name) == "id");
+  // every halo constant has an array in CsphConstants
+  for (PetscInt f = 0; f < CSPH_NSWARMFIELDS; f++)
+    if (CsphFields[f].flags & CSPH_FIELD_F_HALO) CHECK(CsphConstantsOffset[f] > 0);
+  // mirror parities: a vector flips component k, a symmetric tensor its off-diagonal k entries
+  PetscReal v[CSPH_DIM] = {1, 2}, t[CSPH_NSYM] = {1, 2, 3};
+  CsphParityReflect(CSPH_PARITY_VECTOR, 0, v);
+  CHECK(v[0] == -1);
+  CHECK(v[1] == 2);
+  CsphParityReflect(CSPH_PARITY_SYMTENSOR, 1, t);
+  CHECK(t[0] == 1);
+  CHECK(t[1] == -2);
+  CHECK(t[2] == 3);
+}
