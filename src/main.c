@@ -35,6 +35,21 @@ int main(int argc, char **argv)
   PetscErrorCode ierr;
   int            code = 0;
 
+  /* a missing or malformed options file is a user error: checked before PETSc reads it */
+  {
+    char        msg[512] = "";
+    int         bad      = 0;
+    PetscMPIInt rank;
+    MPI_Init(&argc, &argv);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (rank == 0) bad = CsphOptionsFilesCheck(argc, argv, msg, sizeof(msg));
+    MPI_Bcast(&bad, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (bad) {
+      if (rank == 0) fprintf(stderr, "csph: error: %s\n", msg);
+      MPI_Finalize();
+      return 2;
+    }
+  }
   ierr = PetscInitialize(&argc, &argv, NULL, help);
   if (ierr) return 1;
   ierr = CsphErrorHandlerPush();
@@ -43,10 +58,13 @@ int main(int argc, char **argv)
     /* user-input errors are collective: finalize cleanly and exit 2; anything else aborts */
     if (ierr == CSPH_ERR_INPUT) {
       PetscFinalize();
+      MPI_Finalize();
       return 2;
     }
     MPI_Abort(MPI_COMM_WORLD, 1);
     return 1;
   }
-  return PetscFinalize() ? 1 : code;
+  ierr = PetscFinalize();
+  MPI_Finalize(); /* MPI was initialised here, before PETSc */
+  return ierr ? 1 : code;
 }

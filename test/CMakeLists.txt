@@ -52,7 +52,7 @@ add_test(NAME paraview_sod_planar COMMAND pvpython ${SRC}/test/pv_check.py ${CMA
 set_tests_properties(paraview_sod_planar PROPERTIES FIXTURES_REQUIRED sod_planar)
 
 # bad input: one-line error naming the option, exit 2, nothing overwritten; -help complete
-add_test(NAME bad_input COMMAND ${SRC}/test/check_bad_input.sh $<TARGET_FILE:csph_exe> ${SRC} ${CMAKE_BINARY_DIR}/test-output/bad)
+add_test(NAME bad_input COMMAND ${PY} ${SRC}/test/check_bad_input.py $<TARGET_FILE:csph_exe> ${SRC} ${CMAKE_BINARY_DIR}/test-output/bad)
 add_test(NAME help_lists_options COMMAND ${SRC}/test/check_help.sh $<TARGET_FILE:csph_exe> ${SRC})
 set_tests_properties(bad_input help_lists_options PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 
@@ -61,9 +61,12 @@ add_test(NAME restart_sod_planar COMMAND ${SRC}/test/check_restart.sh $<TARGET_F
 add_test(NAME restart_rk3bs_basic COMMAND ${SRC}/test/check_restart.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_cylindrical.opts ${CMAKE_BINARY_DIR}/test-output/restart_rk 0.04 1e-9 -ts_type rk -ts_rk_type 3bs -ts_adapt_type basic)
 set_tests_properties(restart_sod_planar restart_rk3bs_basic PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 
-# a failing run (CFL 5) stops cleanly: one message, exit 3, final snapshot, restartable checkpoint
-add_test(NAME failure_cfl5 COMMAND ${SRC}/test/check_failure.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts ${CMAKE_BINARY_DIR}/test-output/failure)
-set_tests_properties(failure_cfl5 PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+# kill -9 while a checkpoint is written, restart: diagnostics well formed, final state bit-identical
+add_test(NAME fault_kill9 COMMAND ${PY} ${SRC}/test/check_fault.py $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts ${CMAKE_BINARY_DIR}/test-output/fault)
+
+# failing runs stop cleanly (CFL 5; a bad state inside a step): one message, exit 3, final snapshot, a checkpoint of a checked state that restarts
+add_test(NAME failure COMMAND ${SRC}/test/check_failure.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts ${CMAKE_BINARY_DIR}/test-output/failure)
+set_tests_properties(failure PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 
 # reduced-size extreme cases that the code survives (the full suite: scripts/stability_report)
 foreach(case toro3 toro123 toro123_full water_air noh_cylindrical sedov_cylindrical leblanc axis_inflow)

@@ -21,7 +21,9 @@ build, case = sys.argv[1], sys.argv[2]
 # states, which LeBlanc needs, raised Noh's L1 from 2.20 and Sedov's from 6.66e-2 (and their shock
 # errors from 2.2e-3, 5.6e-3): these are the figures with it (Noh's after the 1/q self-image
 # gradient too, which lowered it from 2.88)
-AXIS_L1, AXIS_SHOCK, AXIS_DRIFT = 3.388e+00, 6.114e-04, 3.13e-04
+# axis_inflow remeasured with an even number of hex rows across the periodic side (issue 9: the
+# earlier 5 rows were a lattice defect; L1 was 3.388, shock error 6.1e-4, drift 3.1e-4 with it)
+AXIS_L1, AXIS_SHOCK, AXIS_DRIFT = 2.189e+00, 1.457e-03, 1.28e-03
 NOH_L1, NOH_SHOCK, NOH_DRIFT = 2.555e+00, 7.043e-04, 1.27e-03
 SEDOV_L1, SEDOV_SHOCK, SEDOV_DRIFT = 1.246e-01, 2.249e-02, 1.50e-01
 LEBLANC_L1, LEBLANC_SHOCK, LEBLANC_DRIFT = 4.108e-02, 2.418e-01, 1.26e-03
@@ -43,7 +45,9 @@ CASES = {
     # cylindrical blast (energy in the particles nearest the axis), same variant
     "sedov_cylindrical": (["-csph_dx", "0.01", "-csph_h_max", "0.04"], SEDOV_L1, SEDOV_SHOCK),
     # hex rows from r = dx/4 with a Mach 77 inflow onto the axis (needs the 1/q self-image gradient)
-    "axis_inflow": (["-csph_dx", "0.01", "-csph_h_max", "0.04"], AXIS_L1, AXIS_SHOCK),
+    # (10 hex rows across the periodic z side, as the case has: an odd count is a lattice defect
+    # that drives flow and is refused since issue 9, and the earlier reduced run had 5)
+    "axis_inflow": (["-csph_dx", "0.01", "-csph_h_max", "0.04", "-csph_domain", "0,0.5,0,0.0866", "-csph_body0_box", "0,0.5,0,0.0866"], AXIS_L1, AXIS_SHOCK),
     # 1e3 density and 1e9 pressure ratio (the case's variant: MUSCL + correction, two-shock
     # impedance; its spacings and h cap doubled)
     "leblanc": (["-csph_dx", "0.02", "-csph_body1_dx", "0.04", "-csph_h_max", "0.1"], LEBLANC_L1, LEBLANC_SHOCK),
@@ -52,6 +56,8 @@ DRIFT = {"axis_inflow": AXIS_DRIFT, "noh_cylindrical": NOH_DRIFT, "sedov_cylindr
 extra, l1_meas, shock_meas = CASES[case]
 case = case.replace("_full", "")
 out = os.path.join(build, "test-output", "extreme", sys.argv[2])
+import shutil
+shutil.rmtree(out, ignore_errors=True)  # nothing of an earlier run may stand in for this one
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
 cmd = ["mpiexec", "-n", "2", os.path.join(build, "csph"), "-options_file", os.path.join(root, "cases", case + ".opts"),
        "-csph_output", out, "-csph_progress", "0"] + extra

@@ -29,4 +29,29 @@ with h5py.File(f"{out}/checkpoint.h5") as f:
 print(f"failure output ok: {len(snaps)} snapshots, checkpoint at t = {h5py.File(out + '/checkpoint.h5').attrs['time']}")
 PY
 mpiexec -n 2 "$exe" -options_file "$case" -csph_restart "$out/checkpoint.h5" -csph_output "$out" -csph_t_end 0.01 -csph_progress 0 -csph_reconstruction none -csph_correction none > /dev/null || { echo "FAIL: restart from the last good state"; fail=1; }
+
+# The first bad state appears inside a step (LeBlanc with the total-energy form and the acoustic
+# solver: e < 0 at the end of step 1). The state that ends a step is checked before it becomes
+# the last good state, so the checkpoint holds the admissible start of that step (issue 9: it
+# once held the bad state, and a restart with a smaller CFL failed identically); a restart from
+# it with a smaller CFL runs on, and drops the failed snapshot from the series.
+lb="$(dirname "$case")/leblanc.opts"
+rm -rf "$out/lb"
+mpiexec -n 2 "$exe" -options_file "$lb" -csph_energy total -csph_riemann acoustic -csph_t_end 0.5 -csph_output "$out/lb" -csph_progress 0 > /dev/null 2>&1; rc=$?
+[ $rc -eq 3 ] || { echo "FAIL: LeBlanc (total energy, acoustic) exit code $rc, expected 3"; fail=1; }
+/usr/bin/python3 - "$out/lb" <<'PY' || fail=1
+import sys, h5py, numpy as np
+with h5py.File(sys.argv[1] + "/checkpoint.h5") as f:
+    s = f["state"][:]
+    e = s[:, 5] - 0.5 * (s[:, 2] ** 2 + s[:, 3] ** 2)
+    print(f"LeBlanc failure: checkpoint at t = {f.attrs['time']}, min e = {e.min():.3e}, {f.attrs['snapshots']} snapshot(s) listed")
+    assert e.min() >= 0 and np.isfinite(s).all(), "the checkpoint holds an inadmissible state"
+PY
+mpiexec -n 2 "$exe" -options_file "$lb" -csph_energy total -csph_riemann acoustic -csph_t_end 0.02 -csph_cfl 0.02 -csph_output "$out/lb" -csph_progress 0 -csph_restart "$out/lb/checkpoint.h5" > /dev/null || { echo "FAIL: restart of LeBlanc from the last good state with CFL 0.02"; fail=1; }
+/usr/bin/python3 - "$out/lb" <<'PY' || fail=1
+import sys, re
+times = [float(t) for t in re.findall(r'<Time Value="([^"]+)"', open(sys.argv[1] + "/leblanc.xmf").read())]
+print(f"after the restart the series holds {len(times)} snapshots at increasing times: {times[:3]} ...")
+assert all(b > a for a, b in zip(times, times[1:])), "a snapshot time repeats (the failed snapshot stayed in the series)"
+PY
 exit $fail

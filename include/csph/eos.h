@@ -43,6 +43,8 @@ PETSC_EXTERN PetscErrorCode CsphEOSCreate_Ideal(CsphMaterial *m);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_Stiffened(CsphMaterial *m);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_Tait(CsphMaterial *m);
 
+/* The destroy of an EOS whose data is one PetscMalloc'ed block */
+PETSC_EXTERN PetscErrorCode CsphEOSDestroyData(CsphMaterial *m);
 /* Scalar convenience for tests and set-up */
 PETSC_EXTERN void CsphMaterialEval(const CsphMaterial *m, PetscReal rho, PetscReal e, PetscReal *P, PetscReal *c);
 

@@ -50,8 +50,8 @@ PETSC_EXTERN PetscFunctionList CsphGeometryList;
 PETSC_EXTERN PetscErrorCode    CsphGeometryRegisterAll(void);
 PETSC_EXTERN PetscErrorCode    CsphGeometryFromName(MPI_Comm comm, const char *name, const CsphGeometry **g);
 /* The registered tables (one file each in src/geometry/) */
-PETSC_EXTERN PetscErrorCode CsphGeometryGet_Cartesian(const CsphGeometry **g);
-PETSC_EXTERN PetscErrorCode CsphGeometryGet_Axisymmetric(const CsphGeometry **g);
+PETSC_EXTERN PetscErrorCode CsphGeometryGet_Cartesian(void *g); /* g: const CsphGeometry ** */
+PETSC_EXTERN PetscErrorCode CsphGeometryGet_Axisymmetric(void *g);
 
 /* Weight of the parshikov2000 scheme for a particle at radius r with smoothing length h:
    1 inside r < zone h, 0 beyond (zone + blend) h, smooth (C1) in between. */

@@ -51,9 +51,21 @@ PETSC_EXTERN PetscErrorCode CsphOptionsRegistry_Private(PetscOptionItems *, cons
 /* Adds a type to a registry (a PetscFunctionList freed at PetscFinalize). */
 PETSC_EXTERN PetscErrorCode CsphRegistryAdd(PetscFunctionList *list, const char *name, void (*fn)(void));
 #define CsphRegister(list, name, fn) CsphRegistryAdd(list, name, (void (*)(void))(fn))
+/* A creator fills the object it is given (a CsphKernel, CsphRiemann, ...) */
+typedef PetscErrorCode (*CsphCreateFn)(void *obj);
+/* Finds `name` in `list` (a one-line error naming opt and the choices otherwise) and calls its
+   creator on obj. */
+PETSC_EXTERN PetscErrorCode CsphRegistryCreate(MPI_Comm comm, PetscFunctionList list, const char *opt, const char *name,
+                                               void *obj);
 /* Creator of `name` in `list`, or a one-line error naming `opt` and the choices. */
 PETSC_EXTERN PetscErrorCode CsphRegistryFind(MPI_Comm comm, PetscFunctionList list, const char *opt, const char *name,
                                              void (**fn)(void));
+/* Before PetscInitialize: every -options_file on the command line exists and each of its lines
+   is a PETSc option line ("-key [value]", "alias -a -b", comments, blank). Returns 0, or 1 with a
+   one-line message naming the file, the line and what is wrong (PETSc itself would stop inside
+   PetscInitialize with a traceback). No MPI or PETSc calls. */
+PETSC_EXTERN int CsphOptionsFilesCheck(int argc, char **argv, char *msg, size_t len);
+
 #define CsphOptionsReal(o, h, d, v, r, s)     CsphOptionsReal_Private(PetscOptionsObject, o, h, d, v, r, s)
 #define CsphOptionsInt(o, h, d, v, lo, hi, s) CsphOptionsInt_Private(PetscOptionsObject, o, h, d, v, lo, hi, s)
 #define CsphOptionsRealArray(o, h, v, nmin, n, r, s) \

@@ -35,6 +35,8 @@ PETSC_EXTERN PetscErrorCode CsphSimSetUp(CsphSim *sim);
    that cannot go on is reported and saved, and *failed set (main exits 3). */
 PETSC_EXTERN PetscErrorCode CsphSimRun(CsphSim *sim, PetscBool *failed);
 PETSC_EXTERN PetscErrorCode CsphSimDestroy(CsphSim **sim);
+/* Decomposition, migration to the owners and a new halo (after set-up and after every step) */
+PETSC_EXTERN PetscErrorCode CsphSimRedistribute(CsphSim *sim);
 
 /* The derivation context of this run */
 static inline void CsphSimDeriveCtx(const CsphSim *sim, CsphDeriveCtx *c)

@@ -15,6 +15,13 @@ PetscErrorCode CsphEOSRegisterAll(void)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode CsphEOSDestroyData(CsphMaterial *m)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(m->data));
+  PetscFunctionReturn(0);
+}
+
 void CsphMaterialEval(const CsphMaterial *m, PetscReal rho, PetscReal e, PetscReal *P, PetscReal *c)
 {
   PetscInt zero = 0;

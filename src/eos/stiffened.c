@@ -40,13 +40,6 @@ static PetscReal ShockSlope(const CsphMaterial *m)
   return 0.5 * (((const Stiffened *)m->data)->gamma + 1.0);
 }
 
-static PetscErrorCode Destroy(CsphMaterial *m)
-{
-  PetscFunctionBegin;
-  PetscCall(PetscFree(m->data));
-  PetscFunctionReturn(0);
-}
-
 static PetscErrorCode Gamma(PetscOptionItems *PetscOptionsObject, CsphMaterial *m)
 {
   Stiffened *d = (Stiffened *)m->data;
@@ -85,7 +78,7 @@ static PetscErrorCode Create(CsphMaterial *m, PetscErrorCode (*setfromoptions)(P
   m->ops.energy         = Energy;
   m->ops.pmin           = Pmin;
   m->ops.shock_slope    = ShockSlope;
-  m->ops.destroy        = Destroy;
+  m->ops.destroy        = CsphEOSDestroyData;
   PetscFunctionReturn(0);
 }
 

@@ -43,13 +43,6 @@ static PetscReal ShockSlope(const CsphMaterial *m)
   return 0.25 * (1.0 + ((const Tait *)m->data)->n);
 }
 
-static PetscErrorCode Destroy(CsphMaterial *m)
-{
-  PetscFunctionBegin;
-  PetscCall(PetscFree(m->data));
-  PetscFunctionReturn(0);
-}
-
 static PetscErrorCode SetFromOptions(PetscOptionItems *PetscOptionsObject, CsphMaterial *m)
 {
   Tait *d = (Tait *)m->data;
@@ -81,6 +74,6 @@ PetscErrorCode CsphEOSCreate_Tait(CsphMaterial *m)
   m->ops.energy         = Energy;
   m->ops.pmin           = Pmin;
   m->ops.shock_slope    = ShockSlope;
-  m->ops.destroy        = Destroy;
+  m->ops.destroy        = CsphEOSDestroyData;
   PetscFunctionReturn(0);
 }

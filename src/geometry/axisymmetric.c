@@ -55,8 +55,8 @@ static void Mirror(PetscInt k, CsphPart *g)
 static const CsphGeometry axisymmetric = {"axisymmetric", 2.0 * PETSC_PI, PETSC_TRUE, Radius,  Size,
                                           Measure,        PairScheme,     AxisWeight, Sources, Mirror};
 
-PetscErrorCode CsphGeometryGet_Axisymmetric(const CsphGeometry **g)
+PetscErrorCode CsphGeometryGet_Axisymmetric(void *obj)
 {
-  *g = &axisymmetric;
+  *(const CsphGeometry **)obj = &axisymmetric;
   return 0;
 }

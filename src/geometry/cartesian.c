@@ -57,8 +57,8 @@ static const CsphGeometry cartesian = {CSPH_DIM == 2 ? "planar" : "cartesian3d",
                                        Sources,
                                        Mirror};
 
-PetscErrorCode CsphGeometryGet_Cartesian(const CsphGeometry **g)
+PetscErrorCode CsphGeometryGet_Cartesian(void *obj)
 {
-  *g = &cartesian;
+  *(const CsphGeometry **)obj = &cartesian;
   return 0;
 }

@@ -19,11 +19,8 @@ PetscErrorCode CsphGeometryRegisterAll(void)
 
 PetscErrorCode CsphGeometryFromName(MPI_Comm comm, const char *name, const CsphGeometry **g)
 {
-  PetscErrorCode (*get)(const CsphGeometry **) = NULL;
-
   PetscFunctionBegin;
   PetscCall(CsphGeometryRegisterAll());
-  PetscCall(CsphRegistryFind(comm, CsphGeometryList, "-csph_geometry", name, (void (**)(void)) & get));
-  PetscCall((*get)(g));
+  PetscCall(CsphRegistryCreate(comm, CsphGeometryList, "-csph_geometry", name, g));
   PetscFunctionReturn(0);
 }

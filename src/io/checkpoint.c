@@ -42,7 +42,7 @@ PetscErrorCode CsphCheckpointWrite(CsphOutput *o, CsphParticles *P, const CsphLo
 {
   const CsphStateLayout *L = &P->layout;
   PetscInt               n, *perm, *sid;
-  void                  *sw[CSPH_NSWARMFIELDS], *buf;
+  void                  *sw[CSPH_NSWARMFIELDS];
   long long              step = loop->step, snap = o->snap, N = P->nglobal, ef = L->energy, bs = L->bs, dim = CSPH_DIM;
   char                   path[PETSC_MAX_PATH_LEN + 64];
   hid_t                  file;
@@ -60,11 +60,7 @@ PetscErrorCode CsphCheckpointWrite(CsphOutput *o, CsphParticles *P, const CsphLo
   tot[CSPH_DIM + 1] = o->tot0.energy;
   PetscCall(DMSwarmGetLocalSize(P->sw, &n));
   PetscCall(CsphParticlesGetFields(P, sw));
-  PetscCall(PetscMalloc2(n + 1, &perm, n + 1, &sid));
-  for (PetscInt i = 0; i < n; i++) perm[i] = i;
-  PetscCall(PetscSortIntWithPermutation(n, (PetscInt *)sw[CSPH_FLD_ID], perm));
-  for (PetscInt i = 0; i < n; i++) sid[i] = ((PetscInt *)sw[CSPH_FLD_ID])[perm[i]];
-
+  PetscCall(CsphSortIds(n, (const PetscInt *)sw[CSPH_FLD_ID], &perm, &sid));
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/checkpoint.h5", o->outdir));
   PetscCall(CsphH5Create(o->comm, path, &file));
   CsphH5Attr(file, "time", H5T_NATIVE_DOUBLE, &loop->t);
@@ -92,21 +88,8 @@ PetscErrorCode CsphCheckpointWrite(CsphOutput *o, CsphParticles *P, const CsphLo
     H5Aclose(as);
     H5Sclose(ss);
   }
-  PetscCall(PetscMalloc(sizeof(double) * (size_t)(n * L->bs + 1), &buf));
-  for (PetscInt f = 0; f < CSPH_NSWARMFIELDS; f++) {
-    const CsphField *fd = &CsphFields[f];
-    const PetscInt   nc = CsphFieldComponents(fd, L->bs);
-    if (!(fd->flags & CSPH_FIELD_F_CHECKPOINT)) continue;
-    for (PetscInt q = 0; q < n; q++)
-      for (PetscInt c = 0; c < nc; c++) {
-        const PetscInt i = perm[q];
-        if (fd->type == PETSC_REAL) ((double *)buf)[q * nc + c] = ((const PetscReal *)sw[f])[i * nc + c];
-        else if (fd->h5 == CSPH_H5_INT32) ((int *)buf)[q * nc + c] = (int)((const PetscInt *)sw[f])[i * nc + c];
-        else ((long long *)buf)[q * nc + c] = ((const PetscInt *)sw[f])[i * nc + c];
-      }
-    PetscCall(CsphH5WriteField(file, fd, sid, n, nc, P->nglobal, buf));
-  }
-  PetscCall(PetscFree(buf));
+  PetscCall(CsphH5WriteFields(file, CSPH_FIELD_F_CHECKPOINT, L, sw, (const PetscReal *)sw[CSPH_FLD_STATE], NULL,
+                              o->rank, n, perm, sid, P->nglobal));
   PetscCall(CsphH5Commit(o->comm, file, path));
   PetscCall(PetscFree2(perm, sid));
   PetscCall(CsphParticlesRestoreFields(P, sw));

@@ -102,3 +102,57 @@ PetscErrorCode CsphH5WriteField(hid_t file, const CsphField *fd, const PetscInt 
   H5Sclose(fs);
   PetscFunctionReturn(0);
 }
+
+/* Component c of field fd for local particle i (double) */
+static PetscReal FieldValue(const CsphField *fd, const CsphStateLayout *L, void *const sw[CSPH_NSWARMFIELDS],
+                            const PetscReal *rows, const CsphView *v, PetscMPIInt rank, PetscInt i, PetscInt c)
+{
+  const PetscInt nc = CsphFieldComponents(fd, L->bs);
+  switch (fd->source) {
+  case CSPH_AT_SWARM: {
+    const PetscInt f = (PetscInt)(fd - CsphFields);
+    if (f == CSPH_FLD_STATE) return rows[i * L->bs + c];
+    return fd->type == PETSC_INT ? (PetscReal)((const PetscInt *)sw[f])[i * nc + c]
+                                 : ((const PetscReal *)sw[f])[i * nc + c];
+  }
+  case CSPH_AT_STATE: return rows[i * L->bs + L->block[fd->where].offset + c];
+  case CSPH_AT_VIEW: return (*(PetscReal *const *)((const char *)v + fd->where))[i];
+  case CSPH_AT_RECORD: return *(const PetscReal *)((const char *)&v->rec[i] + fd->where);
+  default: return (PetscReal)rank;
+  }
+}
+
+PetscErrorCode CsphSortIds(PetscInt n, const PetscInt *id, PetscInt **perm, PetscInt **sid)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc2(n + 1, perm, n + 1, sid));
+  for (PetscInt i = 0; i < n; i++) (*perm)[i] = i;
+  PetscCall(PetscSortIntWithPermutation(n, id, *perm));
+  for (PetscInt i = 0; i < n; i++) (*sid)[i] = id[(*perm)[i]];
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphH5WriteFields(hid_t file, unsigned flag, const CsphStateLayout *L, void *const sw[CSPH_NSWARMFIELDS],
+                                 const PetscReal *rows, const CsphView *v, PetscMPIInt rank, PetscInt n,
+                                 const PetscInt *perm, const PetscInt *sid, PetscInt N)
+{
+  void *buf;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc(sizeof(double) * (size_t)(n * L->bs + 1), &buf));
+  for (PetscInt f = 0; f < CsphNFields; f++) {
+    const CsphField *fd = &CsphFields[f];
+    const PetscInt   nc = CsphFieldComponents(fd, L->bs);
+    if (!(fd->flags & flag)) continue;
+    for (PetscInt q = 0; q < n; q++)
+      for (PetscInt c = 0; c < nc; c++) {
+        const PetscReal val = FieldValue(fd, L, sw, rows, v, rank, perm[q], c);
+        if (fd->h5 == CSPH_H5_DOUBLE) ((double *)buf)[q * nc + c] = val;
+        else if (fd->h5 == CSPH_H5_INT32) ((int *)buf)[q * nc + c] = (int)val;
+        else ((long long *)buf)[q * nc + c] = (long long)val;
+      }
+    PetscCall(CsphH5WriteField(file, fd, sid, n, nc, N, buf));
+  }
+  PetscCall(PetscFree(buf));
+  PetscFunctionReturn(0);
+}

@@ -228,25 +228,6 @@ static PetscErrorCode WriteXDMF(CsphOutput *o, PetscInt N, PetscInt bs)
   PetscFunctionReturn(0);
 }
 
-/* Component c of field fd for local particle i (double) */
-static PetscReal FieldValue(const CsphField *fd, const CsphStateLayout *L, void *const sw[CSPH_NSWARMFIELDS],
-                            const PetscReal *rows, const CsphView *v, PetscMPIInt rank, PetscInt i, PetscInt c)
-{
-  const PetscInt nc = CsphFieldComponents(fd, L->bs);
-  switch (fd->source) {
-  case CSPH_AT_SWARM: {
-    const PetscInt f = (PetscInt)(fd - CsphFields);
-    if (f == CSPH_FLD_STATE) return rows[i * L->bs + c];
-    return fd->type == PETSC_INT ? (PetscReal)((const PetscInt *)sw[f])[i * nc + c]
-                                 : ((const PetscReal *)sw[f])[i * nc + c];
-  }
-  case CSPH_AT_STATE: return rows[i * L->bs + L->block[fd->where].offset + c];
-  case CSPH_AT_VIEW: return (*(PetscReal *const *)((const char *)v + fd->where))[i];
-  case CSPH_AT_RECORD: return *(const PetscReal *)((const char *)&v->rec[i] + fd->where);
-  default: return (PetscReal)rank;
-  }
-}
-
 PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const PetscReal *rows, const CsphDeriveCtx *dctx,
                                       PetscReal t, PetscInt step)
 {
@@ -258,7 +239,6 @@ PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const Pet
   long long              stp = step;
   PetscReal              hmax;
   CsphConstants          k;
-  void                  *buf;
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(o->ev, 0, 0, 0, 0));
@@ -271,29 +251,12 @@ PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const Pet
   k.id   = (PetscInt *)sw[CSPH_FLD_ID];
   PetscCall(CsphViewReserve(&o->view, n, PETSC_TRUE));
   CsphDerive(dctx, n, 0, rows, &k, &o->view, o->view.rec, &hmax, &bad);
-  PetscCall(PetscMalloc2(n + 1, &perm, n + 1, &sid));
-  for (PetscInt i = 0; i < n; i++) perm[i] = i;
-  PetscCall(PetscSortIntWithPermutation(n, k.id, perm));
-  for (PetscInt i = 0; i < n; i++) sid[i] = k.id[perm[i]];
+  PetscCall(CsphSortIds(n, k.id, &perm, &sid));
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/snap_%04" PetscInt_FMT ".h5", o->outdir, o->snap));
   PetscCall(CsphH5Create(o->comm, path, &file));
   CsphH5Attr(file, "time", H5T_NATIVE_DOUBLE, &t);
   CsphH5Attr(file, "step", H5T_NATIVE_LLONG, &stp);
-  PetscCall(PetscMalloc(sizeof(double) * (size_t)(n * L->bs + 1), &buf));
-  for (PetscInt f = 0; f < CsphNFields; f++) {
-    const CsphField *fd = &CsphFields[f];
-    const PetscInt   nc = CsphFieldComponents(fd, L->bs);
-    if (!(fd->flags & CSPH_FIELD_F_SNAPSHOT)) continue;
-    for (PetscInt q = 0; q < n; q++)
-      for (PetscInt c = 0; c < nc; c++) {
-        const PetscReal val = FieldValue(fd, L, sw, rows, &o->view, o->rank, perm[q], c);
-        if (fd->h5 == CSPH_H5_DOUBLE) ((double *)buf)[q * nc + c] = val;
-        else if (fd->h5 == CSPH_H5_INT32) ((int *)buf)[q * nc + c] = (int)val;
-        else ((long long *)buf)[q * nc + c] = (long long)val;
-      }
-    PetscCall(CsphH5WriteField(file, fd, sid, n, nc, P->nglobal, buf));
-  }
-  PetscCall(PetscFree(buf));
+  PetscCall(CsphH5WriteFields(file, CSPH_FIELD_F_SNAPSHOT, L, sw, rows, &o->view, o->rank, n, perm, sid, P->nglobal));
   PetscCall(CsphH5Commit(o->comm, file, path));
   PetscCall(PetscFree2(perm, sid));
   PetscCall(CsphParticlesRestoreFields(P, sw));

@@ -2,21 +2,23 @@
 #include <csph/kernel.h>
 #include <csph/options.h>
 
-static PetscErrorCode CreateCubic(CsphKernel *k)
+static PetscErrorCode CreateCubic(void *obj)
 {
-  k->name    = "cubic";
-  k->type    = CSPH_KERNEL_CUBIC;
-  k->sigma   = CSPH_DIM == 2 ? 10.0 / (7.0 * PETSC_PI) : 1.0 / PETSC_PI;
-  k->support = 2.0;
+  CsphKernel *k = (CsphKernel *)obj;
+  k->name       = "cubic";
+  k->type       = CSPH_KERNEL_CUBIC;
+  k->sigma      = CSPH_DIM == 2 ? 10.0 / (7.0 * PETSC_PI) : 1.0 / PETSC_PI;
+  k->support    = 2.0;
   return 0;
 }
 
-static PetscErrorCode CreateWendland2(CsphKernel *k)
+static PetscErrorCode CreateWendland2(void *obj)
 {
-  k->name    = "wendland2";
-  k->type    = CSPH_KERNEL_WENDLAND2;
-  k->sigma   = CSPH_DIM == 2 ? 7.0 / (4.0 * PETSC_PI) : 21.0 / (16.0 * PETSC_PI);
-  k->support = 2.0;
+  CsphKernel *k = (CsphKernel *)obj;
+  k->name       = "wendland2";
+  k->type       = CSPH_KERNEL_WENDLAND2;
+  k->sigma      = CSPH_DIM == 2 ? 7.0 / (4.0 * PETSC_PI) : 21.0 / (16.0 * PETSC_PI);
+  k->support    = 2.0;
   return 0;
 }
 
@@ -33,11 +35,8 @@ PetscErrorCode CsphKernelRegisterAll(void)
 
 PetscErrorCode CsphKernelFromName(MPI_Comm comm, const char *name, CsphKernel *k)
 {
-  PetscErrorCode (*create)(CsphKernel *) = NULL;
-
   PetscFunctionBegin;
   PetscCall(CsphKernelRegisterAll());
-  PetscCall(CsphRegistryFind(comm, CsphKernelList, "-csph_kernel", name, (void (**)(void)) & create));
-  PetscCall((*create)(k));
+  PetscCall(CsphRegistryCreate(comm, CsphKernelList, "-csph_kernel", name, k));
   PetscFunctionReturn(0);
 }

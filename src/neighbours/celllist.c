@@ -3,8 +3,9 @@
 PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride, PetscReal size,
                                  const PetscInt64 *key)
 {
-  PetscReal lo[CSPH_DIM], hi[CSPH_DIM];
-  PetscInt  ncell = 1;
+  PetscReal  lo[CSPH_DIM], hi[CSPH_DIM];
+  PetscInt   ncell = 1;
+  PetscInt64 cells = 1;
 
   PetscFunctionBegin;
   for (int d = 0; d < CSPH_DIM; d++) {
@@ -23,6 +24,13 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
   if (!(size > 0)) size = 1.0;
   cl->size = size;
   for (int d = 0; d < CSPH_DIM; d++) {
+    const PetscReal nd = PetscFloorReal((hi[d] - PetscFloorReal(lo[d] / size) * size) / size) + 1;
+    /* particles spread over more than 1e8 kernel supports: no list of cells can hold that */
+    PetscCheck(nd < 1e8 && cells * nd < 1e8, PETSC_COMM_SELF, PETSC_ERR_SUP,
+               "cell list: the particles span %g kernel supports (%g); cap the smoothing length with -csph_h_max or "
+               "check the scene",
+               (double)nd, (double)size);
+    cells *= (PetscInt64)nd;
     cl->lo[d] = PetscFloorReal(lo[d] / size) * size; /* anchored: the same cells on every rank */
     cl->nc[d] = (PetscInt)((hi[d] - cl->lo[d]) / size) + 1;
     ncell *= cl->nc[d];

@@ -1,8 +1,10 @@
 /* The validation layer of include/csph/options.h. Each helper first looks at the raw string
    (PetscOptionsFindPair), so a bare flag, a non-number or a non-finite value is a one-line
    input error, then registers the option with PETSc's own PetscOptions* call for -help. */
+#define _POSIX_C_SOURCE 200809L /* strtok_r */
 #include <csph/options.h>
 #include <ctype.h>
+#include <strings.h>
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -226,8 +228,9 @@ static PetscBool ValidName(const char *s)
   return PETSC_TRUE;
 }
 
-PetscErrorCode CsphOptionsName_Private(PetscOptionItems *PetscOptionsObject, const char *opt, const char *help,
-                                       const char *def, char *v, size_t len, PetscBool *set)
+/* A string option with a value; a name must also pass ValidName. */
+static PetscErrorCode Text(PetscOptionItems *PetscOptionsObject, const char *opt, const char *help, const char *def,
+                           char *v, size_t len, PetscBool *set, PetscBool name)
 {
   const char *raw;
   PetscBool   given;
@@ -235,30 +238,26 @@ PetscErrorCode CsphOptionsName_Private(PetscOptionItems *PetscOptionsObject, con
   PetscFunctionBegin;
   PetscCall(Raw(PetscOptionsObject->comm, opt, &raw, &given));
   if (given && strlen(raw) >= len)
-    CsphInputError(PetscOptionsObject->comm, "%s: name longer than %d characters", opt, (int)len - 1);
+    CsphInputError(PetscOptionsObject->comm, "%s: longer than %d characters", opt, (int)len - 1);
   if (v != def) PetscCall(PetscStrncpy(v, def, len));
   PetscCall(PetscOptionsString(opt, help, "", def, v, len, NULL));
-  if (given && !ValidName(v))
+  if (given && name && !ValidName(v))
     CsphInputError(PetscOptionsObject->comm,
                    "%s: '%s' is not a valid name (letters, digits, _ . + -, not starting with . or -)", opt, v);
   if (set) *set = given;
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode CsphOptionsName_Private(PetscOptionItems *PetscOptionsObject, const char *opt, const char *help,
+                                       const char *def, char *v, size_t len, PetscBool *set)
+{
+  return Text(PetscOptionsObject, opt, help, def, v, len, set, PETSC_TRUE);
+}
+
 PetscErrorCode CsphOptionsPath_Private(PetscOptionItems *PetscOptionsObject, const char *opt, const char *help,
                                        const char *def, char *v, size_t len, PetscBool *set)
 {
-  const char *raw;
-  PetscBool   given;
-
-  PetscFunctionBegin;
-  PetscCall(Raw(PetscOptionsObject->comm, opt, &raw, &given));
-  if (given && strlen(raw) >= len)
-    CsphInputError(PetscOptionsObject->comm, "%s: path longer than %d characters", opt, (int)len - 1);
-  if (v != def) PetscCall(PetscStrncpy(v, def, len));
-  PetscCall(PetscOptionsString(opt, help, "", def, v, len, NULL));
-  if (set) *set = given;
-  PetscFunctionReturn(0);
+  return Text(PetscOptionsObject, opt, help, def, v, len, set, PETSC_FALSE);
 }
 
 PetscErrorCode CsphOptionsChoice_Private(PetscOptionItems *PetscOptionsObject, const char *opt, const char *help,
@@ -307,6 +306,16 @@ PetscErrorCode CsphRegistryFind(MPI_Comm comm, PetscFunctionList list, const cha
   CsphInputError(comm, "%s: unknown value '%s' (choices: %s)", opt, name, choices);
 }
 
+PetscErrorCode CsphRegistryCreate(MPI_Comm comm, PetscFunctionList list, const char *opt, const char *name, void *obj)
+{
+  CsphCreateFn create = NULL;
+
+  PetscFunctionBegin;
+  PetscCall(CsphRegistryFind(comm, list, opt, name, (void (**)(void)) & create));
+  PetscCall((*create)(obj));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode CsphOptionsRegistry_Private(PetscOptionItems *PetscOptionsObject, const char *opt, const char *help,
                                            PetscFunctionList list, const char *def, char *name, size_t len,
                                            void (**fn)(void))
@@ -345,4 +354,55 @@ PetscErrorCode CsphRegistryAdd(PetscFunctionList *list, const char *name, void (
   }
   PetscCall(PetscFunctionListAdd(list, name, fn));
   PetscFunctionReturn(0);
+}
+
+/* A PETSc option key: '-' and a letter (a negative number is a value) */
+static int IsKey(const char *t)
+{
+  return t[0] == '-' && isalpha((unsigned char)t[1]);
+}
+
+static int CheckFile(const char *file, char *msg, size_t len)
+{
+  FILE *f = fopen(file, "r");
+  char  line[4096];
+  int   no = 0;
+
+  if (!f) {
+    snprintf(msg, len, "-options_file: cannot read '%s' (%s)", file, strerror(errno));
+    return 1;
+  }
+  while (fgets(line, sizeof(line), f)) {
+    char *tok[4] = {NULL, NULL, NULL, NULL}, *save = NULL, *c = strchr(line, '#');
+    int   n = 0;
+    no++;
+    if (c) *c = 0;
+    for (char *t = strtok_r(line, " \t\r\n", &save); t; t = strtok_r(NULL, " \t\r\n", &save)) {
+      if (n < 4) tok[n] = t;
+      n++;
+    }
+    if (!n) continue;
+    if (!strcasecmp(tok[0], "alias") ? (n != 3 || !IsKey(tok[1]) || !IsKey(tok[2]))
+                                     : (!IsKey(tok[0]) || n > 2 || (n == 2 && IsKey(tok[1])))) {
+      snprintf(msg, len, "-options_file: '%s' line %d is not an option line ('-name value', one per line): %.60s%s",
+               file, no, tok[0], n > 1 ? " ..." : "");
+      fclose(f);
+      return 1;
+    }
+  }
+  fclose(f);
+  return 0;
+}
+
+int CsphOptionsFilesCheck(int argc, char **argv, char *msg, size_t len)
+{
+  for (int i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "-options_file")) continue;
+    if (i + 1 >= argc || IsKey(argv[i + 1])) {
+      snprintf(msg, len, "-options_file: needs a file name");
+      return 1;
+    }
+    if (CheckFile(argv[++i], msg, len)) return 1;
+  }
+  return 0;
 }

@@ -102,10 +102,23 @@ static PetscErrorCode CoarseGrid(CsphPartition *p, const CsphDomain *dom, const 
       p->nc[d]          = PetscMax(1, (PetscInt)(L / size));
       p->csize[d]       = L / p->nc[d];
     } else {
-      p->csize[d] = size;
-      p->lo[d]    = -b[2 * d] - 2 * size;
-      p->nc[d]    = (PetscInt)((b[2 * d + 1] - p->lo[d]) / size) + 3;
+      p->csize[d]        = size;
+      p->lo[d]           = -b[2 * d] - 2 * size;
+      const PetscReal nd = PetscFloorReal((b[2 * d + 1] - p->lo[d]) / size) + 3;
+      /* particles spread over more than 1e8 halo reaches: no grid of coarse cells can hold that */
+      PetscCheck(nd < 1e8, p->comm, PETSC_ERR_SUP,
+                 "decomposition: the particles span %g halo reaches of %g; cap the smoothing length with -csph_h_max "
+                 "or check the scene",
+                 (double)nd, (double)size);
+      p->nc[d] = (PetscInt)nd;
     }
+  }
+  {
+    PetscReal cells = 1;
+    for (int d = 0; d < CSPH_DIM; d++) cells *= p->nc[d];
+    PetscCheck(cells < 1e8, p->comm, PETSC_ERR_SUP,
+               "decomposition: %g coarse cells; cap the smoothing length with -csph_h_max or check the scene",
+               (double)cells);
   }
   if (NCells(p) > p->ncap) {
     PetscCall(PetscFree(p->owner));

@@ -20,10 +20,11 @@ static PetscReal MC(PetscReal d, PetscReal D)
 }
 
 #define LIMITER(fname, str, fn) \
-  static PetscErrorCode fname(CsphLimiter *l) \
+  static PetscErrorCode fname(void *obj) \
   { \
-    l->name = str; \
-    l->f    = fn; \
+    CsphLimiter *l = (CsphLimiter *)obj; \
+    l->name        = str; \
+    l->f           = fn; \
     return 0; \
   }
 LIMITER(CreateMinmod, "minmod", Minmod)
@@ -44,12 +45,9 @@ PetscErrorCode CsphLimiterRegisterAll(void)
 
 PetscErrorCode CsphLimiterFromName(MPI_Comm comm, const char *name, CsphLimiter *l)
 {
-  PetscErrorCode (*create)(CsphLimiter *) = NULL;
-
   PetscFunctionBegin;
   PetscCall(CsphLimiterRegisterAll());
-  PetscCall(CsphRegistryFind(comm, CsphLimiterList, "-csph_limiter", name, (void (**)(void)) & create));
-  PetscCall((*create)(l));
+  PetscCall(CsphRegistryCreate(comm, CsphLimiterList, "-csph_limiter", name, l));
   PetscFunctionReturn(0);
 }
 

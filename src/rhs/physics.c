@@ -4,13 +4,9 @@
 
 PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
 {
-  char     name[64];
-  PetscInt energy                               = CSPH_ENERGY_TOTAL;
-  PetscErrorCode (*gget)(const CsphGeometry **) = NULL;
-  PetscErrorCode (*screate)(CsphScheme *)       = NULL;
-  PetscErrorCode (*rcreate)(CsphRiemann *)      = NULL;
-  PetscErrorCode (*kcreate)(CsphKernel *)       = NULL;
-  PetscErrorCode (*lcreate)(CsphLimiter *)      = NULL;
+  char         name[64];
+  PetscInt     energy = CSPH_ENERGY_TOTAL;
+  CsphCreateFn create = NULL;
 
   PetscFunctionBegin;
   PetscCall(CsphGeometryRegisterAll());
@@ -20,24 +16,24 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
   PetscCall(CsphLimiterRegisterAll());
   PetscOptionsBegin(comm, NULL, "csph physics", "csph");
   PetscCall(CsphOptionsRegistry("-csph_geometry", "Geometry", CsphGeometryList,
-                                CSPH_DIM == 2 ? "axisymmetric" : "cartesian3d", name, sizeof(name), &gget));
-  PetscCall((*gget)(&ph->geom));
+                                CSPH_DIM == 2 ? "axisymmetric" : "cartesian3d", name, sizeof(name), &create));
+  PetscCall((*create)(&ph->geom));
   PetscCall(CsphOptionsRegistry("-csph_scheme", "Contact scheme (pair factor of eqs. 12-14)", CsphSchemeList,
-                                "harmonic", name, sizeof(name), &screate));
-  PetscCall((*screate)(&ph->scheme));
+                                "harmonic", name, sizeof(name), &create));
+  PetscCall((*create)(&ph->scheme));
   ph->pair = ph->geom->pair_scheme(&ph->scheme);
   PetscCall(CsphOptionsRegistry("-csph_riemann",
                                 "Contact solver: acoustic, shock (two-shock: impedance rho (c + s w) on each wave that "
                                 "compresses, w its velocity jump)",
-                                CsphRiemannList, "acoustic", name, sizeof(name), &rcreate));
-  PetscCall((*rcreate)(&ph->riemann));
+                                CsphRiemannList, "acoustic", name, sizeof(name), &create));
+  PetscCall((*create)(&ph->riemann));
   PetscCall(CsphOptionsReal("-csph_shock_s",
                             "Slope s of the shock Hugoniot U_s = c + s u_p (-csph_riemann shock); 0: the material's "
                             "own (gamma + 1)/2 for a gas",
                             0.0, &ph->shock_s, CSPH_NONNEGATIVE, NULL));
   PetscCall(
-    CsphOptionsRegistry("-csph_kernel", "Smoothing kernel", CsphKernelList, "cubic", name, sizeof(name), &kcreate));
-  PetscCall((*kcreate)(&ph->kernel));
+    CsphOptionsRegistry("-csph_kernel", "Smoothing kernel", CsphKernelList, "cubic", name, sizeof(name), &create));
+  PetscCall((*create)(&ph->kernel));
   PetscCall(CsphOptionsReal("-csph_eta", "Smoothing length factor: h = eta sqrt(S), S the particle cross-section", 1.2,
                             &ph->eta, CSPH_RANGE(0.5, 4.0, PETSC_TRUE, PETSC_TRUE), NULL));
   PetscCall(CsphOptionsReal("-csph_h_max",
@@ -56,8 +52,8 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
                               "Contact states: particle values (first order) or MUSCL at the pair midpoint",
                               CsphReconstructionNames, &ph->reconstruction, NULL));
   PetscCall(CsphOptionsRegistry("-csph_limiter", "MUSCL slope limiter", CsphLimiterList, "vanleer", name, sizeof(name),
-                                &lcreate));
-  PetscCall((*lcreate)(&ph->limiter));
+                                &create));
+  PetscCall((*create)(&ph->limiter));
   ph->correction = CSPH_CORR_KGC;
   PetscCall(CsphOptionsChoice("-csph_correction", "Kernel-gradient correction of the contact scheme (eqs. 15-17)",
                               CsphCorrectionNames, &ph->correction, NULL));

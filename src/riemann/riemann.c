@@ -7,22 +7,24 @@ static void AcousticSolve(const CsphContactState *l, const CsphContactState *r, 
   CsphRiemannAcoustic(l, r, P, U);
 }
 
-static PetscErrorCode CreateAcoustic(CsphRiemann *rs)
+static PetscErrorCode CreateAcoustic(void *obj)
 {
-  rs->name     = "acoustic";
-  rs->solve    = AcousticSolve;
-  rs->shock    = PETSC_FALSE;
-  rs->acoustic = PETSC_TRUE;
+  CsphRiemann *rs = (CsphRiemann *)obj;
+  rs->name        = "acoustic";
+  rs->solve       = AcousticSolve;
+  rs->shock       = PETSC_FALSE;
+  rs->acoustic    = PETSC_TRUE;
   return 0;
 }
 
 /* the two-shock impedance, then the acoustic formula on the secant impedances */
-static PetscErrorCode CreateShock(CsphRiemann *rs)
+static PetscErrorCode CreateShock(void *obj)
 {
-  rs->name     = "shock";
-  rs->solve    = AcousticSolve;
-  rs->shock    = PETSC_TRUE;
-  rs->acoustic = PETSC_TRUE;
+  CsphRiemann *rs = (CsphRiemann *)obj;
+  rs->name        = "shock";
+  rs->solve       = AcousticSolve;
+  rs->shock       = PETSC_TRUE;
+  rs->acoustic    = PETSC_TRUE;
   return 0;
 }
 
@@ -39,11 +41,8 @@ PetscErrorCode CsphRiemannRegisterAll(void)
 
 PetscErrorCode CsphRiemannFromName(MPI_Comm comm, const char *name, CsphRiemann *rs)
 {
-  PetscErrorCode (*create)(CsphRiemann *) = NULL;
-
   PetscFunctionBegin;
   PetscCall(CsphRiemannRegisterAll());
-  PetscCall(CsphRegistryFind(comm, CsphRiemannList, "-csph_riemann", name, (void (**)(void)) & create));
-  PetscCall((*create)(rs));
+  PetscCall(CsphRegistryCreate(comm, CsphRiemannList, "-csph_riemann", name, rs));
   PetscFunctionReturn(0);
 }

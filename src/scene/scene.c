@@ -98,7 +98,7 @@ static PetscErrorCode BodySetFromOptions(PetscOptionItems *PetscOptionsObject, M
   CsphBody *b     = &sc->body[k];
   PetscInt  shape = CSPH_SHAPE_RECT, nv;
   char      opt[128], mname[CSPH_NAME_LEN];
-  PetscBool set, eset;
+  PetscBool set, eset, box_set = PETSC_FALSE;
 
   PetscFunctionBegin;
 #define OPT(suffix) PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_body%" PetscInt_FMT "_" suffix, k))
@@ -111,6 +111,7 @@ static PetscErrorCode BodySetFromOptions(PetscOptionItems *PetscOptionsObject, M
     PetscCall(CsphOptionsRealArray(opt, CSPH_DIM == 2 ? "Rectangle x0,x1,y0,y1" : "Box x0,x1,y0,y1,z0,z1", b->box, 0,
                                    &nv, CSPH_ANY, &set));
     CsphRequire(comm, set, "%s: a rectangle needs x0,x1,y0,y1", opt);
+    box_set = set;
     for (int d = 0; d < CSPH_DIM; d++)
       CsphRequire(comm, !set || b->box[2 * d + 1] > b->box[2 * d], "%s: empty rectangle", opt);
     CsphRequire(comm, !(geom->axis && set && b->box[0] < 0), "%s: r0 = %g < 0 in axisymmetric geometry", opt,
@@ -157,6 +158,14 @@ static PetscErrorCode BodySetFromOptions(PetscOptionItems *PetscOptionsObject, M
               "%s: expected amplitude (|A| < 1), wavelength (> 0)", opt);
   OPT("dx");
   PetscCall(CsphOptionsReal(opt, "Particle spacing of this body", sc->dx, &b->dx, CSPH_POSITIVE, NULL));
+  /* a body thinner than its spacing would get particles of a vanishing volume and h */
+  for (int d = 0; d < CSPH_DIM && b->shape == CSPH_SHAPE_RECT && box_set; d++)
+    CsphRequire(comm, b->box[2 * d + 1] - b->box[2 * d] >= b->dx,
+                "-csph_body%" PetscInt_FMT "_box: the rectangle is %g across, less than its particle spacing %g", k,
+                (double)(b->box[2 * d + 1] - b->box[2 * d]), (double)b->dx);
+  CsphRequire(comm, b->shape != CSPH_SHAPE_DISK || b->radius >= 0.5 * b->dx,
+              "-csph_body%" PetscInt_FMT "_radius: %g is less than half the particle spacing %g", k, (double)b->radius,
+              (double)b->dx);
   b->ncut = CSPH_MAX_BODIES;
   OPT("cut");
   PetscCall(CsphOptionsIntArray(opt, "Earlier bodies cut out of this one (indices)", b->cut, &b->ncut, 0, k - 1, &set));
@@ -245,6 +254,20 @@ PetscErrorCode CsphSceneGenerate(MPI_Comm comm, const CsphScene *sc, const CsphG
   PetscFunctionBegin;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCallMPI(MPI_Comm_size(comm, &size));
+  /* the hex lattice alternates the row shift: across a periodic side in y an odd number of rows
+     puts two rows with the same shift next to each other (a lattice defect that drives flow) */
+  for (PetscInt b = 0; b < sc->nbody && sc->lattice == CSPH_LATTICE_HEX && CsphDomainPeriodic(dom, 1); b++) {
+    const CsphBody *body = &sc->body[b];
+    if (body->shape != CSPH_SHAPE_RECT || body->box[2] > dom->lo[1] || body->box[3] < dom->hi[1]) continue;
+    const PetscInt ny = PetscMax(
+      1, (PetscInt)round((body->box[3] - body->box[2]) / (body->dx * 0.5 * PetscSqrtReal(3.0))));
+    CsphRequire(
+      comm, ny % 2 == 0,
+      "-csph_lattice hex: body %" PetscInt_FMT " has %" PetscInt_FMT
+      " rows across the periodic y side; the hex lattice needs an even number (adjust -csph_body%" PetscInt_FMT
+      "_dx or the box)",
+      b, ny, b);
+  }
   for (PetscInt b = 0; b < sc->nbody; b++) {
     PetscInt   n;
     PetscReal *pts;

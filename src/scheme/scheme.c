@@ -31,8 +31,9 @@ static PetscReal KCartesian(PetscReal ra, PetscReal rb)
 const CsphScheme CsphSchemeCartesian = {CSPH_DIM == 2 ? "planar" : "cartesian", KCartesian, PETSC_TRUE};
 
 #define SCHEME(fname, str, fn, cons) \
-  static PetscErrorCode fname(CsphScheme *s) \
+  static PetscErrorCode fname(void *obj) \
   { \
+    CsphScheme *s   = (CsphScheme *)obj; \
     s->name         = str; \
     s->K            = fn; \
     s->conservative = cons; \
@@ -58,11 +59,8 @@ PetscErrorCode CsphSchemeRegisterAll(void)
 
 PetscErrorCode CsphSchemeFromName(MPI_Comm comm, const char *name, CsphScheme *s)
 {
-  PetscErrorCode (*create)(CsphScheme *) = NULL;
-
   PetscFunctionBegin;
   PetscCall(CsphSchemeRegisterAll());
-  PetscCall(CsphRegistryFind(comm, CsphSchemeList, "-csph_scheme", name, (void (**)(void)) & create));
-  PetscCall((*create)(s));
+  PetscCall(CsphRegistryCreate(comm, CsphSchemeList, "-csph_scheme", name, s));
   PetscFunctionReturn(0);
 }

@@ -184,15 +184,7 @@ static PetscErrorCode AfterStep(CsphSim *sim, PetscReal t0, PetscLogDouble *last
   }
   PetscCall(Progress(sim, last, L->t - t0, PETSC_FALSE));
   sim->part.step = L->step;
-  PetscCall(PetscLogEventBegin(ti->ev_decomp, 0, 0, 0, 0));
-  PetscCall(CsphDecompose(&sim->part, &sim->dom, ti->hmax, &sim->P));
-  PetscCall(PetscLogEventEnd(ti->ev_decomp, 0, 0, 0, 0));
-  PetscCall(PetscLogEventBegin(ti->ev_migrate, 0, 0, 0, 0));
-  PetscCall(CsphParticlesMigrate(&sim->P));
-  PetscCall(PetscLogEventEnd(ti->ev_migrate, 0, 0, 0, 0));
-  PetscCall(PetscLogEventBegin(ti->ev_decomp, 0, 0, 0, 0));
-  PetscCall(CsphHaloBuild(&sim->part, &sim->dom, &sim->P, &sim->halo, &sim->rhs.k));
-  PetscCall(PetscLogEventEnd(ti->ev_decomp, 0, 0, 0, 0));
+  PetscCall(CsphSimRedistribute(sim));
   PetscFunctionReturn(0);
 }
 

@@ -101,6 +101,10 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   PetscCall(CsphOutputSetFromOptions(sim->comm, sim->ti.t_end, &sim->out));
   PetscCall(Fingerprint(&sim->out));
   CsphSceneScales(&sim->scene, &sim->ph.mats, &sim->ti.scales);
+  /* smoothing lengths are about eta times the spacing; below the spacing no particle has a neighbour */
+  CsphRequire(sim->comm, sim->ph.h_max >= sim->ti.scales.length,
+              "-csph_h_max: %g is below the smallest particle spacing %g (the particles would have no neighbours)",
+              (double)sim->ph.h_max, (double)sim->ti.scales.length);
   PetscFunctionReturn(0);
 }
 
@@ -140,6 +144,17 @@ PetscErrorCode CsphSimSetUp(CsphSim *sim)
   CsphSimDeriveCtx(sim, &dctx);
   PetscCall(CsphStepCheck(ti, &dctx, &sim->dom, n, (const PetscReal *)f[CSPH_FLD_STATE], &k, L->t));
   PetscCall(CsphParticlesRestoreFields(&sim->P, f));
+  PetscCall(CsphSimRedistribute(sim));
+  sim->part.imbalance0 = sim->part.imbalance;
+  PetscCall(PetscLogStagePop());
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphSimRedistribute(CsphSim *sim)
+{
+  CsphIntegrator *ti = &sim->ti;
+
+  PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(ti->ev_decomp, 0, 0, 0, 0));
   PetscCall(CsphDecompose(&sim->part, &sim->dom, ti->hmax, &sim->P));
   PetscCall(PetscLogEventEnd(ti->ev_decomp, 0, 0, 0, 0));
@@ -149,8 +164,6 @@ PetscErrorCode CsphSimSetUp(CsphSim *sim)
   PetscCall(PetscLogEventBegin(ti->ev_decomp, 0, 0, 0, 0));
   PetscCall(CsphHaloBuild(&sim->part, &sim->dom, &sim->P, &sim->halo, &sim->rhs.k));
   PetscCall(PetscLogEventEnd(ti->ev_decomp, 0, 0, 0, 0));
-  sim->part.imbalance0 = sim->part.imbalance;
-  PetscCall(PetscLogStagePop());
   PetscFunctionReturn(0);
 }
 

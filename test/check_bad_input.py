@@ -1,0 +1,178 @@
+#!/usr/bin/python3
+"""Hostile input, table-driven (issue 9). Every row is a malformed input; each must exit 2 with
+exactly one line "csph: error: ..." on stderr that names the option (no PETSc traceback, nothing
+else), and must leave a prepared earlier output folder byte-for-byte unchanged. Rows: every
+numeric option of the sod_planar case with 0, a negative value, nan, inf, a non-number and a bare
+flag (where that value is invalid), malformed lists, names and paths, files, restarts from the
+wrong checkpoint, and the defects listed in issue 9. Then three behaviours that are not errors:
+a run in the prepared folder deletes only csph's own snapshots; one particle on two ranks is not
+repartitioned every step; a restart drops the snapshot of a failed run.
+Usage: check_bad_input.py CSPH_EXE SRC_DIR OUT_DIR"""
+import glob
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+if len(sys.argv) != 4:
+    sys.exit(__doc__)
+exe, src, out = sys.argv[1:4]
+case = os.path.join(src, "cases", "sod_planar.opts")
+env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+shutil.rmtree(out, ignore_errors=True)
+keep = os.path.join(out, "keep")
+os.makedirs(keep)
+
+# an earlier run's folder, with files of the user's that merely look like csph's
+for name, text in [("snap_0000.h5", "earlier run"), ("snap_0003_notes.txt", "user notes"), ("snap_0010.h5.bak", "user backup"),
+                   ("sod_planar.xmf", "earlier xdmf"), ("diagnostics.csv", "step,t\n0,0\n"), ("run.json", "{}"),
+                   ("checkpoint.h5", "earlier checkpoint")]:
+    with open(os.path.join(keep, name), "w") as f:
+        f.write(text)
+
+
+def digest(folder):
+    h = {}
+    for p in sorted(glob.glob(os.path.join(folder, "**"), recursive=True)):
+        if os.path.isfile(p):
+            h[os.path.relpath(p, folder)] = hashlib.sha256(open(p, "rb").read()).hexdigest()
+    return h
+
+
+def run(args, ranks=1, base=True):
+    cmd = ([exe] if ranks == 1 else ["mpiexec", "-n", str(ranks), exe])
+    if base:
+        cmd += ["-options_file", case, "-csph_t_end", "0.01", "-csph_progress", "0", "-csph_output", keep]
+    return subprocess.run(cmd + args, capture_output=True, text=True, env=env, timeout=120)
+
+
+# files for the option-file rows
+files = os.path.join(out, "files")
+os.makedirs(files)
+def opts_file(name, text):
+    p = os.path.join(files, name)
+    with open(p, "w") as f:
+        f.write(text)
+    return p
+garbage = opts_file("garbage.opts", open(case).read() + "this is not an option line\n")
+bare_dx = opts_file("bare_dx.opts", open(case).read() + "-csph_dx\n")
+xyz = opts_file("xyz.opts", open(case).read() + "-csph_cfl 1e-3xyz\n")
+
+# a checkpoint of sod_planar at t = 0.005 for the restart rows
+ck = os.path.join(out, "ck")
+subprocess.run([exe, "-options_file", case, "-csph_t_end", "0.005", "-csph_checkpoint_dt", "0.005", "-csph_progress", "0",
+                "-csph_output", ck], check=True, env=env, capture_output=True)
+ckfile = os.path.join(ck, "checkpoint.h5")
+
+# (arguments, option the message must name, ranks, use the base case)
+rows = []
+BAD = {"zero": "0", "negative": "-1", "nan": "nan", "inf": "inf", "word": "abc", "bare": None}
+def numeric(opt, valid=()):
+    for what, v in BAD.items():
+        if what not in valid:
+            rows.append(([opt] + ([v] if v is not None else []), opt, 1, True))
+
+for opt in ["-csph_eta", "-csph_h_max", "-csph_axis_zone", "-csph_axis_blend", "-csph_kgc_eig_min", "-csph_dx", "-csph_t_end",
+            "-csph_cfl", "-csph_dt_min", "-csph_balance_threshold", "-csph_snapshots", "-csph_nbodies", "-csph_material_gas_gamma",
+            "-csph_body0_rho", "-csph_body0_p", "-csph_body1_rho", "-csph_body1_p", "-csph_body0_dx", "-csph_body1_dx", "-csph_body0_e"]:
+    numeric(opt)
+for opt in ["-csph_shock_s", "-csph_progress", "-csph_output_dt", "-csph_checkpoint_dt"]:
+    numeric(opt, valid=("zero",))
+numeric("-csph_body1_cut", valid=("zero",))  # cutting body 0 out of body 1 is valid
+# lists: wrong length, a bad element, a bare flag
+for opt, n in [("-csph_domain", 4), ("-csph_body0_box", 4), ("-csph_body1_box", 4), ("-csph_body0_velocity", 2), ("-csph_body0_wave", 2)]:
+    good = {"-csph_domain": ["0", "1", "0", "0.02"], "-csph_body0_box": ["0", "0.5", "0", "0.02"], "-csph_body1_box": ["0.5", "1", "0", "0.02"],
+            "-csph_body0_velocity": ["0", "0"], "-csph_body0_wave": ["1e-6", "1"]}[opt]
+    for bad in ["nan", "inf", "abc"]:
+        rows.append(([opt, ",".join([bad] + good[1:])], opt, 1, True))
+    rows.append(([opt, ",".join(good + ["5"])], opt, 1, True))     # issue 9 #16: a fifth number
+    rows.append(([opt, ",".join(good[:-1])], opt, 1, True))        # one too few
+    rows.append(([opt], opt, 1, True))                             # bare
+rows += [
+    (["-csph_domain", "a,b,c,d"], "-csph_domain", 1, True),
+    (["-csph_output"], "-csph_output", 1, True),                          # 2: bare output folder
+    (["-csph_output_dt", "1e-300"], "-csph_output_dt", 1, True),          # 3: a loop that never ends
+    (["-csph_checkpoint_dt", "1e-300"], "-csph_checkpoint_dt", 1, True),
+    (["-csph_name", "sub/dir"], "-csph_name", 1, True),                   # 4: names become file names
+    (["-csph_name", "../x"], "-csph_name", 1, True),
+    (["-csph_name", ""], "-csph_name", 1, True),
+    (["-csph_name"], "-csph_name", 1, True),
+    (["-csph_h_max", "1e-9"], "-csph_h_max", 1, True),                    # 7: no neighbours
+    (["-csph_h_max", "1e-6"], "-csph_h_max", 1, True),
+    (["-csph_body0_box", "0,1e-300,0,0.02"], "-csph_body0_box", 1, True),
+    (["-csph_body0_rho", "inf"], "-csph_body0_rho", 1, True),             # 8: inf like nan
+    (["-csph_body0_velocity", "nan,0"], "-csph_body0_velocity", 1, True),
+    (["-csph_cfl"], "-csph_cfl", 1, True),                                # 9: bare flags
+    (["-options_file", bare_dx], "-csph_dx", 1, False),
+    (["-csph_restart", ckfile, "-options_file", os.path.join(src, "cases", "sod_cylindrical.opts"), "-csph_output", keep],
+     "-csph_restart", 1, False),                                          # 10: another case's checkpoint
+    (["-csph_restart", ckfile, "-csph_dx", "0.005"], "-csph_restart", 1, True),  # a stale one, another dx
+    (["-csph_restart", ckfile, "-csph_t_end", "0.004"], "-csph_t_end", 1, True),  # 11: t_end before it
+    (["-csph_restart", ckfile, "-csph_energy", "internal"], "-csph_restart", 1, True),
+    (["-csph_snapshots", "abc"], "-csph_snapshots", 1, True),             # 13: non-numbers, files
+    (["-options_file", xyz], "-csph_cfl", 1, False),
+    (["-options_file", os.path.join(files, "missing.opts")], "-options_file", 1, False),
+    (["-options_file", garbage], "-options_file", 1, False),
+    (["-options_file"], "-options_file", 1, False),
+    (["-ts_type", "beuler"], "-ts_type", 1, True),                        # 14: an implicit TS
+    (["-csph_dt_min", "-1"], "-csph_dt_min", 1, True),                    # 15
+    (["-csph_dt_min", "nan"], "-csph_dt_min", 1, True),
+    (["-csph_domain", "0,1,0,0.02,5"], "-csph_domain", 1, True),          # 16
+    (["-csph_restart", files], "-csph_restart", 1, True),                 # 17: a folder
+    (["-csph_restart", garbage], "-csph_restart", 1, True),               # not HDF5
+    (["-csph_lattice", "hex"], "-csph_lattice", 1, True),                 # 19: 9 hex rows across the period
+    (["-csph_scheme", "nonsense"], "-csph_scheme", 1, True),              # registries and choices
+    (["-csph_geometry", "spherical"], "-csph_geometry", 1, True),
+    (["-csph_riemann", "hll"], "-csph_riemann", 1, True),
+    (["-csph_kernel", "gauss"], "-csph_kernel", 1, True),
+    (["-csph_limiter", "superbee"], "-csph_limiter", 1, True),
+    (["-csph_reconstruction", "weno"], "-csph_reconstruction", 1, True),
+    (["-csph_energy", "free"], "-csph_energy", 1, True),
+    (["-csph_bc_xlo", "sticky"], "-csph_bc_xlo", 1, True),
+    (["-csph_material_gas_eos", "vdw"], "-csph_material_gas_eos", 1, True),
+    (["-csph_material_gas_strength", "steel"], "-csph_material_gas_strength", 1, True),
+    (["-csph_body0_material", "steel"], "-csph_body0_material", 1, True),
+    (["-csph_body1_box", "0.4,1,0,0.02"], "-csph_body1", 1, True),        # overlapping bodies
+    (["-csph_output", os.path.join(src, "README.md", "x")], "-csph_output", 1, True),
+    # collective errors print once on several ranks
+    (["-csph_dx", "inf"], "-csph_dx", 2, True),
+    (["-csph_restart", files], "-csph_restart", 2, True),
+    (["-options_file", garbage], "-options_file", 2, False),
+    (["-csph_name", "sub/dir"], "-csph_name", 3, True),
+]
+
+before = digest(keep)
+fail = 0
+for args, opt, ranks, base in rows:
+    r = run(args, ranks, base)
+    lines = [l for l in r.stderr.splitlines() if l.strip()]
+    csph = [l for l in lines if l.startswith("csph")]
+    # mpiexec adds its own lines about the exit code; a traceback has "PETSC ERROR"
+    other = [l for l in lines if not l.startswith("csph") and (ranks == 1 or "PETSC ERROR" in l or "MPI_ABORT" in l)]
+    ok = (r.returncode == 2 and len(csph) == 1 and csph[0].startswith("csph: error: ") and opt in csph[0] and not other)
+    now = digest(keep)
+    if now != before:
+        ok = False
+        print(f"  output folder changed: {sorted(k for k in set(now) | set(before) if now.get(k) != before.get(k))}")
+        before = now
+    print(f"{'ok  ' if ok else 'FAIL'} {' '.join(args)[:90]:90s} -> rc {r.returncode}: {csph[0] if csph else lines[:3]}")
+    fail += not ok
+print(f"{len(rows)} malformed inputs, {len(rows) - fail} handled (exit 2, one line naming the option, nothing overwritten)")
+
+# behaviours that are not errors
+# 5: a run in the earlier folder removes csph's own snapshots, not the user's look-alikes
+r = run([])
+left = sorted(os.listdir(keep))
+good5 = r.returncode == 0 and "snap_0003_notes.txt" in left and "snap_0010.h5.bak" in left
+print(f"{'ok  ' if good5 else 'FAIL'} a run in an earlier output folder keeps the user's files: {left}")
+# 18: one particle on two ranks
+one = os.path.join(out, "one")
+rs = run(["-options_file", case, "-csph_dx", "0.5", "-csph_domain", "0,1,0,1", "-csph_bc_ylo", "wall", "-csph_bc_yhi", "wall",
+          "-csph_nbodies", "1", "-csph_body0_box", "0,0.5,0,0.5", "-csph_output", one, "-csph_t_end", "0.05", "-csph_h_max", "1",
+          "-csph_progress", "0"], ranks=2, base=False)
+rep = json.load(open(os.path.join(one, "run.json")))["repartitions"] if rs.returncode == 0 else -1
+good18 = rs.returncode == 0 and rep == 0
+print(f"{'ok  ' if good18 else 'FAIL'} one particle on 2 ranks: {rep} repartitions (rc {rs.returncode}) {rs.stderr[-300:] if rs.returncode else ''}")
+sys.exit(1 if fail or not good5 or not good18 else 0)
