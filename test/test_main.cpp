@@ -1,4 +1,4 @@
-// Catch2 runner inside PetscInitialize/PetscFinalize (petsc-notes.md).
+// Catch2 runner inside PetscInitialize/PetscFinalize (docs/petsc-notes.md).
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 #include <csph/sim.h>

@@ -60,7 +60,7 @@ TEST_CASE("stiffened-gas EOS: energy(rho, P) round trip, sound speed, its lowest
 TEST_CASE("Tait EOS: P(rho0) = 0, c^2 = dP/drho by finite differences, tension capped at the cut-off", "[units]")
 {
   PetscOptionsClear(nullptr);
-  // liquid tin near its melting point (../shared/docs/materials.md): rho0 6980, n 7, B 6.05 GPa
+  // liquid tin near its melting point (docs/materials.md): rho0 6980, n 7, B 6.05 GPa
   PetscOptionsInsertString(nullptr, "-csph_materials tin -csph_material_tin_eos tait -csph_material_tin_rho0 6980 "
                                     "-csph_material_tin_B 6.05e9 -csph_material_tin_n 7 -csph_material_tin_pcut -1e9");
   CsphMaterials m;

@@ -11,21 +11,6 @@
 extern "C" {
 #endif
 
-/* Constant per-particle fields (the CSPH_FIELD_F_HALO fields of the table), owned then halo */
-typedef struct {
-  PetscInt   cap;
-  PetscReal *mass, *rho0;
-  PetscInt  *mat, *id;
-} CsphConstants;
-/* Where the array of swarm field f sits in CsphConstants (0: not a constant) */
-PETSC_EXTERN const size_t CsphConstantsOffset[CSPH_NSWARMFIELDS];
-static inline void      **CsphConstantsArray(CsphConstants *k, PetscInt f)
-{
-  return (void **)((char *)k + CsphConstantsOffset[f]);
-}
-PETSC_EXTERN PetscErrorCode CsphConstantsReserve(CsphConstants *k, PetscInt n);
-PETSC_EXTERN PetscErrorCode CsphConstantsDestroy(CsphConstants *k);
-
 typedef struct {
   PetscInt   cap;
   PetscReal *rho, *e, *P, *c;

@@ -1,6 +1,6 @@
 /* Time integration with PETSc TS. The swarm's state field is the TS solution vector; because
    DMSwarmMigrate resizes the swarm, each step is one TSSolve on the checked-out field followed
-   by TSReset, migration and a new halo (petsc-notes.md). The CFL limit caps every step: it is
+   by TSReset, migration and a new halo (docs/petsc-notes.md). The CFL limit caps every step: it is
    the step of fixed-step methods and the upper step limit of adaptive ones.
 
    Every state that ends a step is checked (admissible, and its CFL step above -csph_dt_min)

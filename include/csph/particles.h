@@ -27,6 +27,21 @@ typedef struct {
   PetscReal deps, du[CSPH_DIM], dE;
 } CsphAcc;
 
+/* Constant per-particle fields (the CSPH_FIELD_F_HALO fields of the table), owned then halo */
+typedef struct {
+  PetscInt   cap;
+  PetscReal *mass, *rho0;
+  PetscInt  *mat, *id;
+} CsphConstants;
+/* Where the array of swarm field f sits in CsphConstants (0: not a constant) */
+PETSC_EXTERN const size_t CsphConstantsOffset[CSPH_NSWARMFIELDS];
+static inline void      **CsphConstantsArray(CsphConstants *k, PetscInt f)
+{
+  return (void **)((char *)k + CsphConstantsOffset[f]);
+}
+PETSC_EXTERN PetscErrorCode CsphConstantsReserve(CsphConstants *k, PetscInt n);
+PETSC_EXTERN PetscErrorCode CsphConstantsDestroy(CsphConstants *k);
+
 /* The particles of a run: the swarm, its state layout and the global count. */
 typedef struct {
   DM              sw;
@@ -44,6 +59,10 @@ PETSC_EXTERN PetscErrorCode CsphParticlesSortById(CsphParticles *p);
 /* Checks out / restores every stored field (f[CSPH_FLD_*]) */
 PETSC_EXTERN PetscErrorCode CsphParticlesGetFields(CsphParticles *p, void *f[CSPH_NSWARMFIELDS]);
 PETSC_EXTERN PetscErrorCode CsphParticlesRestoreFields(CsphParticles *p, void *f[CSPH_NSWARMFIELDS]);
+/* The constant fields of the local particles, in the swarm's own arrays (the state field may be
+   checked out as the TS vector meanwhile) */
+PETSC_EXTERN PetscErrorCode CsphParticlesGetConstants(CsphParticles *p, CsphConstants *k);
+PETSC_EXTERN PetscErrorCode CsphParticlesRestoreConstants(CsphParticles *p, CsphConstants *k);
 /* Bytes of one component of a field in memory */
 PETSC_EXTERN size_t CsphFieldBytes(const CsphField *f);
 

@@ -3,7 +3,7 @@
    -csph_material_<name>_pcut (a negative pressure, default -B/10); below it the pressure is
    held at the cut-off (a cap, not a failure: the liquid cavitates and carries no more tension;
    the sound speed follows the formula above). The shock slope of the two-shock impedance is
-   (1 + K')/4 with K' = n (docs/method.md; ../shared/docs/materials.md: liquid tin, n = 7,
+   (1 + K')/4 with K' = n (docs/method.md; docs/materials.md: liquid tin, n = 7,
    B = rho0 c0^2 / n). */
 #include <csph/eos.h>
 #include <csph/options.h>

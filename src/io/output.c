@@ -245,10 +245,8 @@ PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const Pet
   PetscCall(DMSwarmGetLocalSize(P->sw, &n));
   PetscCall(CsphParticlesGetFields(P, sw));
   if (!rows) rows = (const PetscReal *)sw[CSPH_FLD_STATE];
-  k.mass = (PetscReal *)sw[CSPH_FLD_MASS];
-  k.rho0 = (PetscReal *)sw[CSPH_FLD_RHO0];
-  k.mat  = (PetscInt *)sw[CSPH_FLD_MATERIAL];
-  k.id   = (PetscInt *)sw[CSPH_FLD_ID];
+  for (PetscInt f = 0; f < CSPH_NSWARMFIELDS; f++)
+    if (CsphConstantsOffset[f]) *CsphConstantsArray(&k, f) = sw[f];
   PetscCall(CsphViewReserve(&o->view, n, PETSC_TRUE));
   CsphDerive(dctx, n, 0, rows, &k, &o->view, o->view.rec, &hmax, &bad);
   PetscCall(CsphSortIds(n, k.id, &perm, &sid));

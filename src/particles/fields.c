@@ -30,6 +30,30 @@ const CsphField CsphFields[] = {
 };
 const PetscInt CsphNFields = (PetscInt)(sizeof(CsphFields) / sizeof(CsphFields[0]));
 
+const size_t CsphConstantsOffset[CSPH_NSWARMFIELDS] = {0, offsetof(CsphConstants, mass), offsetof(CsphConstants, rho0),
+                                                       offsetof(CsphConstants, mat), offsetof(CsphConstants, id)};
+
+PetscErrorCode CsphConstantsReserve(CsphConstants *k, PetscInt n)
+{
+  PetscFunctionBegin;
+  if (n <= k->cap) PetscFunctionReturn(0);
+  PetscCall(CsphConstantsDestroy(k));
+  k->cap = n + n / 8 + 64;
+  for (PetscInt f = 0; f < CSPH_NSWARMFIELDS; f++)
+    if (CsphConstantsOffset[f])
+      PetscCall(PetscMalloc(CsphFieldBytes(&CsphFields[f]) * (size_t)k->cap, CsphConstantsArray(k, f)));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphConstantsDestroy(CsphConstants *k)
+{
+  PetscFunctionBegin;
+  for (PetscInt f = 0; f < CSPH_NSWARMFIELDS; f++)
+    if (CsphConstantsOffset[f]) PetscCall(PetscFree(*CsphConstantsArray(k, f)));
+  k->cap = 0;
+  PetscFunctionReturn(0);
+}
+
 size_t CsphFieldBytes(const CsphField *f)
 {
   return f->type == PETSC_INT ? sizeof(PetscInt) : sizeof(PetscReal);

@@ -89,3 +89,22 @@ PetscErrorCode CsphParticlesMigrate(CsphParticles *p)
   PetscCall(CsphParticlesSortById(p));
   PetscFunctionReturn(0);
 }
+
+PetscErrorCode CsphParticlesGetConstants(CsphParticles *p, CsphConstants *k)
+{
+  PetscFunctionBegin;
+  k->cap = 0; /* not an allocation of its own */
+  for (PetscInt f = 0; f < CSPH_NSWARMFIELDS; f++)
+    if (CsphConstantsOffset[f])
+      PetscCall(DMSwarmGetField(p->sw, CsphFields[f].name, NULL, NULL, CsphConstantsArray(k, f)));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphParticlesRestoreConstants(CsphParticles *p, CsphConstants *k)
+{
+  PetscFunctionBegin;
+  for (PetscInt f = CSPH_NSWARMFIELDS - 1; f >= 0; f--)
+    if (CsphConstantsOffset[f])
+      PetscCall(DMSwarmRestoreField(p->sw, CsphFields[f].name, NULL, NULL, CsphConstantsArray(k, f)));
+  PetscFunctionReturn(0);
+}

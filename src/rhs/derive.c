@@ -1,30 +1,5 @@
 /* The derivation steps of include/csph/derive.h. */
 #include <csph/derive.h>
-#include <stddef.h>
-
-const size_t CsphConstantsOffset[CSPH_NSWARMFIELDS] = {0, offsetof(CsphConstants, mass), offsetof(CsphConstants, rho0),
-                                                       offsetof(CsphConstants, mat), offsetof(CsphConstants, id)};
-
-PetscErrorCode CsphConstantsReserve(CsphConstants *k, PetscInt n)
-{
-  PetscFunctionBegin;
-  if (n <= k->cap) PetscFunctionReturn(0);
-  PetscCall(CsphConstantsDestroy(k));
-  k->cap = n + n / 8 + 64;
-  for (PetscInt f = 0; f < CSPH_NSWARMFIELDS; f++)
-    if (CsphConstantsOffset[f])
-      PetscCall(PetscMalloc(CsphFieldBytes(&CsphFields[f]) * (size_t)k->cap, CsphConstantsArray(k, f)));
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode CsphConstantsDestroy(CsphConstants *k)
-{
-  PetscFunctionBegin;
-  for (PetscInt f = 0; f < CSPH_NSWARMFIELDS; f++)
-    if (CsphConstantsOffset[f]) PetscCall(PetscFree(*CsphConstantsArray(k, f)));
-  k->cap = 0;
-  PetscFunctionReturn(0);
-}
 
 PetscErrorCode CsphViewReserve(CsphView *v, PetscInt n, PetscBool records)
 {

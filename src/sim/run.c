@@ -124,9 +124,12 @@ static PetscErrorCode Step(CsphSim *sim, Vec X, PetscInt n, PetscBool *ok, CsphF
       PetscCall(TSGetTime(ti->ts, &L->t));
       PetscCall(TSGetStepNumber(ti->ts, &L->step));
       PetscCall(TSGetTimeStep(ti->ts, &L->dt_next));
+      CsphConstants k;
+      PetscCall(CsphParticlesGetConstants(&sim->P, &k));
       PetscCall(VecGetArrayRead(X, &xr));
-      PetscCall(CsphStepCheck(ti, &dctx, &sim->dom, n, xr, &rhs->k, L->t));
+      PetscCall(CsphStepCheck(ti, &dctx, &sim->dom, n, xr, &k, L->t));
       PetscCall(VecRestoreArrayRead(X, &xr));
+      PetscCall(CsphParticlesRestoreConstants(&sim->P, &k));
       /* an admissible state whose CFL step is too small ends this step and fails the next */
       if (ti->check != CSPH_CHECK_BAD) {
         *ok = PETSC_TRUE;

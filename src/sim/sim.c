@@ -113,7 +113,7 @@ PetscErrorCode CsphSimSetUp(CsphSim *sim)
   CsphIntegrator *ti = &sim->ti;
   CsphLoop       *L  = &ti->loop;
   CsphDeriveCtx   dctx;
-  void           *f[CSPH_NSWARMFIELDS];
+  PetscReal      *st;
   PetscInt        n;
   CsphConstants   k;
 
@@ -136,14 +136,12 @@ PetscErrorCode CsphSimSetUp(CsphSim *sim)
   /* the initial state is checked like every state that ends a step: its CFL step and largest h
      (for the first decomposition) */
   PetscCall(DMSwarmGetLocalSize(sim->P.sw, &n));
-  PetscCall(CsphParticlesGetFields(&sim->P, f));
-  k.mass = (PetscReal *)f[CSPH_FLD_MASS];
-  k.rho0 = (PetscReal *)f[CSPH_FLD_RHO0];
-  k.mat  = (PetscInt *)f[CSPH_FLD_MATERIAL];
-  k.id   = (PetscInt *)f[CSPH_FLD_ID];
+  PetscCall(CsphParticlesGetConstants(&sim->P, &k));
+  PetscCall(DMSwarmGetField(sim->P.sw, CsphFields[CSPH_FLD_STATE].name, NULL, NULL, (void **)&st));
   CsphSimDeriveCtx(sim, &dctx);
-  PetscCall(CsphStepCheck(ti, &dctx, &sim->dom, n, (const PetscReal *)f[CSPH_FLD_STATE], &k, L->t));
-  PetscCall(CsphParticlesRestoreFields(&sim->P, f));
+  PetscCall(CsphStepCheck(ti, &dctx, &sim->dom, n, st, &k, L->t));
+  PetscCall(DMSwarmRestoreField(sim->P.sw, CsphFields[CSPH_FLD_STATE].name, NULL, NULL, (void **)&st));
+  PetscCall(CsphParticlesRestoreConstants(&sim->P, &k));
   PetscCall(CsphSimRedistribute(sim));
   sim->part.imbalance0 = sim->part.imbalance;
   PetscCall(PetscLogStagePop());
