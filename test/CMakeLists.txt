@@ -72,3 +72,14 @@ set_tests_properties(failure PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 foreach(case toro3 toro123 toro123_full water_air noh_cylindrical sedov_cylindrical leblanc axis_inflow)
   add_test(NAME extreme_${case} COMMAND ${PY} ${SRC}/test/check_extreme.py ${CMAKE_BINARY_DIR} ${case})
 endforeach()
+
+# density behind a strong shock (Noh, planar and cylindrical, at the committed dx = 0.005 and at
+# 0.0025): the mean over 0.3-0.8 of the shock position within 2 % of the exact 4 and 16. Measured
+# -0.4 % and +0.1 % (planar), +0.6 % and +0.3 % (cylindrical), docs/results.md; the talk's strain
+# form (-csph_strain contact) is 25 % short at every resolution.
+foreach(case noh_planar noh_cylindrical)
+  add_test(NAME plateau_${case} COMMAND ${PY} ${SRC}/test/check_plateau.py $<TARGET_FILE:csph_exe> ${SRC}/cases/${case}.opts
+           ${CMAKE_BINARY_DIR}/test-output/plateau_${case} 0.02)
+  add_test(NAME plateau_${case}_fine COMMAND ${PY} ${SRC}/test/check_plateau.py $<TARGET_FILE:csph_exe> ${SRC}/cases/${case}.opts
+           ${CMAKE_BINARY_DIR}/test-output/plateau_${case}_fine 0.02 -csph_dx 0.0025)
+endforeach()

@@ -1,23 +1,30 @@
 #!/usr/bin/python3
 """L1 error of a finished csph run against its reference must stay below the bound of its case.
 
-Bounds (L1 of density, first-order CSPH, harmonic, cubic kernel, eta = 1.2, committed case
-resolution dx = 0.0025): measured values and the convergence they come from are in
-docs/results.md. The first-order scheme's error on these cases is dominated by the shock-jump
-deficit of the continuity equation (docs/method-notes.md), which barely falls with resolution
-(sod_planar: 2.82e-2, 2.17e-2, 2.09e-2 at dx = 0.005, 0.0025, 0.00125;
-sod_cylindrical: 2.96e-2, 2.10e-2, 2.00e-2), so the bound is the
-measured value plus 15 %: it fails on any regression larger than the resolution trend itself.
+Bounds: L1 of density at the committed case resolution dx = 0.0025 (2 ranks), for the default
+variant (MUSCL + correction, harmonic, cubic kernel, eta = 1.2, two-shock impedance, split strain,
+dual energy) and for the first-order scheme (-csph_reconstruction none -csph_correction none).
+Measured at dx = 0.005, 0.0025, 0.00125 (docs/results.md, issue 11):
+  sod_planar       default 3.92e-3, 2.36e-3, 3.43e-3   first order 1.39e-2, 1.27e-2, 1.55e-2
+  sod_cylindrical  default 3.63e-3, 1.92e-3, 2.67e-3   first order 1.51e-2, 1.37e-2, 1.53e-2
+The error does not fall below dx = 0.0025: a transverse instability of the compressed (and the
+stretched) particle lattice behind the shock and the rarefaction grows from round-off and mixes
+the contact (docs/method-notes.md 7d). Because that noise grows from round-off, the default
+variant's error moves with round-off-level changes of the code: over three such changes (the
+Newton tolerance and starting guess of the two-shock solver) it was 2.36e-3 to 2.49e-3 (planar)
+and 1.87e-3 to 2.28e-3 (cylindrical). Its bound is the largest of those plus 15 %; the first-order
+scheme (whose noise stays below 1e-3) has the measured value plus 15 %. Each fails on a
+regression larger than the change between neighbouring resolutions.
 """
 import os
 import subprocess
 import sys
 
 BOUNDS = {  # (case, variant): (measured L1(rho) at the committed resolution, bound)
-    ("sod_planar", "default"): (3.050e-3, 3.51e-3),
-    ("sod_cylindrical", "default"): (3.184e-3, 3.66e-3),
-    ("sod_planar", "first-order"): (2.170e-2, 2.50e-2),
-    ("sod_cylindrical", "first-order"): (2.102e-2, 2.42e-2),
+    ("sod_planar", "default"): (2.486e-3, 2.86e-3),
+    ("sod_cylindrical", "default"): (1.872e-3, 2.62e-3),
+    ("sod_planar", "first-order"): (1.274e-2, 1.47e-2),
+    ("sod_cylindrical", "first-order"): (1.372e-2, 1.58e-2),
 }
 
 out = sys.argv[1]

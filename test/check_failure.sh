@@ -25,7 +25,7 @@ with h5py.File(snaps[0]) as f:
 xmf = open(glob.glob(f"{out}/*.xmf")[0]).read()
 assert len(re.findall("<Time Value", xmf)) == len(snaps), "XDMF does not list every snapshot"
 with h5py.File(f"{out}/checkpoint.h5") as f:
-    assert f["state"].shape[1] == 6
+    assert f["state"].shape[1] == 7  # x, y, U_x, U_y, eps, E and the dual form's e (-csph_energy dual)
 print(f"failure output ok: {len(snaps)} snapshots, checkpoint at t = {h5py.File(out + '/checkpoint.h5').attrs['time']}")
 PY
 mpiexec -n 2 "$exe" -options_file "$case" -csph_restart "$out/checkpoint.h5" -csph_output "$out" -csph_t_end 0.01 -csph_progress 0 -csph_reconstruction none -csph_correction none > /dev/null || { echo "FAIL: restart from the last good state"; fail=1; }

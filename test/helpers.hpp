@@ -17,11 +17,12 @@ inline CsphSim *MakeSim(const std::string &opts)
 
 // Offsets of the state row (include/csph/state.h)
 struct Slots {
-  int x, y, ux, uy, eps, E, bs;
+  int x, y, ux, uy, eps, E, eint, bs;
   explicit Slots(const CsphSim *sim)
   {
     const CsphStateLayout &L = sim->P.layout;
-    x = (int)L.x, y = (int)L.x + 1, ux = (int)L.u, uy = (int)L.u + 1, eps = (int)L.eps, E = (int)L.E, bs = (int)L.bs;
+    x = (int)L.x, y = (int)L.x + 1, ux = (int)L.u, uy = (int)L.u + 1, eps = (int)L.eps, E = (int)L.E,
+    eint = (int)L.eint, bs = (int)L.bs;
   }
 };
 

@@ -12,7 +12,7 @@ import os
 import sys
 
 EXPECTED = ["velocity", "density", "pressure", "internal_energy", "mass",
-            "h", "material", "rank", "id"]
+            "h", "material", "rank", "id", "density_error"]
 
 
 def fail(msg):

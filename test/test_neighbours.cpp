@@ -76,8 +76,10 @@ std::vector<Image> AllImages(CsphSim *sim)
   return img;
 }
 
-// Moves particles off the lattice and varies h (through eps) so the search sees every case
-void Jitter(CsphSim *sim, double dx)
+// Moves particles off the lattice and varies h (through eps) so the search sees every case; with
+// large, one particle in 61 expands 20-fold (h 4.5 times the rest: visited apart by the search),
+// and the particles are redistributed for the new smoothing lengths
+void Jitter(CsphSim *sim, double dx, bool large)
 {
   State       s = GetState(sim);
   const Slots S(sim);
@@ -85,9 +87,18 @@ void Jitter(CsphSim *sim, double dx)
     PetscReal *x = &s.x[i * S.bs];
     x[S.x] += 0.3 * dx * Hash(Id(sim, i), 5);
     x[S.y] += 0.3 * dx * Hash(Id(sim, i), 6);
-    x[S.eps] = 0.4 * Hash(Id(sim, i), 7);
+    x[S.eps] = 0.4 * Hash(Id(sim, i), 7) + (large && Id(sim, i) % 61 == 0 ? 3.0 : 0.0);
+  }
+  if (large) {
+    CsphDeriveCtx dctx;
+    CsphConstants k;
+    CsphSimDeriveCtx(sim, &dctx);
+    CsphParticlesGetConstants(&sim->P, &k);
+    CsphStepCheck(&sim->ti, &dctx, &sim->dom, s.n, s.x, &k, 0.0);
+    CsphParticlesRestoreConstants(&sim->P, &k);
   }
   RestoreState(sim, s);
+  if (large) REQUIRE(CsphSimRedistribute(sim) == 0);
 }
 } // namespace
 
@@ -95,41 +106,46 @@ TEST_CASE("every pair within the kernel support is visited once (periodic sides,
 {
   const char *kBase =
     " -csph_materials gas -csph_progress 0 -csph_dx 0.02 -csph_nbodies 1 -csph_body0_rho 1 -csph_body0_p 1";
-  for (const char *scene :
-       {" -csph_geometry planar -csph_domain 0,0.4,0,0.3 -csph_bc_xlo periodic -csph_bc_xhi periodic"
-        " -csph_bc_ylo wall -csph_bc_yhi wall -csph_body0_box 0,0.4,0,0.3",
-        " -csph_geometry planar -csph_domain 0,0.3,0,0.3 -csph_bc_xlo wall -csph_bc_xhi wall"
-        " -csph_bc_ylo wall -csph_bc_yhi wall -csph_body0_box 0,0.3,0,0.3",
-        " -csph_geometry axisymmetric -csph_domain 0,0.3,0,0.2 -csph_bc_xhi wall -csph_bc_ylo periodic"
-        " -csph_bc_yhi periodic -csph_body0_box 0,0.3,0,0.2"}) {
-    CsphSim *sim = MakeSim(std::string(kBase) + scene);
-    REQUIRE(sim);
-    Jitter(sim, 0.02);
-    Rhs(sim); // records, mirrors and cell lists of this state
-    Pairs                         visited, expected;
-    std::pair<Pairs *, CsphSim *> ctx(&visited, sim);
-    REQUIRE(CsphRHSVisitPairs(&sim->rhs, Visitor, &ctx) == 0);
-    const std::vector<Image> img = AllImages(sim);
-    for (PetscInt i = 0; i < NOwn(sim); i++) {
-      const CsphPart &a              = Rec(sim, i);
-      const PetscInt  zero[CSPH_DIM] = {0};
-      const long long self           = CsphRecordKey(Id(sim, i), CsphImageCode(zero));
-      for (const Image &b : img) {
-        if (b.key == self) continue;
-        PetscReal dx[CSPH_DIM];
-        for (int d = 0; d < CSPH_DIM; d++) dx[d] = a.x[d] - b.x[d];
-        const double r2 = CsphDot(dx, dx), hab = 0.5 * (a.h + b.h);
-        if (r2 < 4.0 * hab * hab && r2 != 0.0) expected.push_back({Id(sim, i), b.key});
+  for (bool large : {false, true})
+    for (const char *scene :
+         {" -csph_geometry planar -csph_domain 0,0.4,0,0.3 -csph_bc_xlo periodic -csph_bc_xhi periodic"
+          " -csph_bc_ylo wall -csph_bc_yhi wall -csph_body0_box 0,0.4,0,0.3",
+          " -csph_geometry planar -csph_domain 0,0.3,0,0.3 -csph_bc_xlo wall -csph_bc_xhi wall"
+          " -csph_bc_ylo wall -csph_bc_yhi wall -csph_body0_box 0,0.3,0,0.3",
+          " -csph_geometry axisymmetric -csph_domain 0,0.3,0,0.2 -csph_bc_xhi wall -csph_bc_ylo periodic"
+          " -csph_bc_yhi periodic -csph_body0_box 0,0.3,0,0.2"}) {
+      CsphSim *sim = MakeSim(std::string(kBase) + scene);
+      REQUIRE(sim);
+      Jitter(sim, 0.02, large);
+      Rhs(sim); // records, mirrors and cell lists of this state
+      Pairs                         visited, expected;
+      std::pair<Pairs *, CsphSim *> ctx(&visited, sim);
+      REQUIRE(CsphRHSVisitPairs(&sim->rhs, Visitor, &ctx) == 0);
+      const std::vector<Image> img = AllImages(sim);
+      for (PetscInt i = 0; i < NOwn(sim); i++) {
+        const CsphPart &a              = Rec(sim, i);
+        const PetscInt  zero[CSPH_DIM] = {0};
+        const long long self           = CsphRecordKey(Id(sim, i), CsphImageCode(zero));
+        for (const Image &b : img) {
+          if (b.key == self) continue;
+          PetscReal dx[CSPH_DIM];
+          for (int d = 0; d < CSPH_DIM; d++) dx[d] = a.x[d] - b.x[d];
+          const double r2 = CsphDot(dx, dx), hab = 0.5 * (a.h + b.h);
+          if (r2 < 4.0 * hab * hab && r2 != 0.0) expected.push_back({Id(sim, i), b.key});
+        }
       }
+      std::sort(visited.begin(), visited.end());
+      std::sort(expected.begin(), expected.end());
+      long long nv = (long long)visited.size(), ne = (long long)expected.size(), dup = 0;
+      for (size_t q = 1; q < visited.size(); q++) dup += visited[q] == visited[q - 1];
+      INFO(scene << (large ? " (a few large h)" : "") << ": " << nv << " visits, " << ne << " pairs by brute force, "
+                 << dup << " duplicates, " << sim->rhs.cl.nlarge << " large records");
+      long long tot[2] = {ne, (long long)sim->rhs.cl.nlarge}; // over all ranks: one may own nothing
+      MPI_Allreduce(MPI_IN_PLACE, tot, 2, MPI_LONG_LONG, MPI_SUM, PETSC_COMM_WORLD);
+      if (large) CHECK(tot[1] > 0); // the second phase of the search was exercised
+      CHECK(dup == 0);
+      CHECK(visited == expected);
+      CHECK(tot[0] > 0);
+      CsphSimDestroy(&sim);
     }
-    std::sort(visited.begin(), visited.end());
-    std::sort(expected.begin(), expected.end());
-    long long nv = (long long)visited.size(), ne = (long long)expected.size(), dup = 0;
-    for (size_t q = 1; q < visited.size(); q++) dup += visited[q] == visited[q - 1];
-    INFO(scene << ": " << nv << " visits, " << ne << " pairs by brute force, " << dup << " duplicates");
-    CHECK(dup == 0);
-    CHECK(visited == expected);
-    CHECK(ne > 0);
-    CsphSimDestroy(&sim);
-  }
 }

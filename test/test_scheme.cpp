@@ -133,11 +133,34 @@ static void Perturb(CsphSim *sim)
     x[S.ux] += 0.2 * Hash(id, 0);
     x[S.uy] += 0.2 * Hash(id, 1);
     x[S.eps] = 0.1 * Hash(id, 2);
-    /* the energy slot holds E (total form) or e (-csph_energy internal) */
-    x[S.E] += 0.5 * Hash(id, 3) +
-              (sim->ph.energy == CSPH_ENERGY_INTERNAL ? 0.0 : 0.5 * (x[S.ux] * x[S.ux] + x[S.uy] * x[S.uy]));
+    /* the energy slot holds E (total and dual forms) or e (-csph_energy internal); dual: e beside */
+    const double k = 0.5 * (x[S.ux] * x[S.ux] + x[S.uy] * x[S.uy]), e = x[S.E] + 0.5 * Hash(id, 3);
+    x[S.E] = e + (sim->ph.energy == CSPH_ENERGY_INTERNAL ? 0.0 : k);
+    if (S.eint >= 0) x[S.eint] = e;
   }
   RestoreState(sim, s);
+}
+
+// the RHS of a perturbed scene, and in x the state it was evaluated at
+static std::vector<PetscReal> PerturbedRhs(CsphSim *sim, std::vector<double> &x)
+{
+  Perturb(sim);
+  State st = GetState(sim);
+  x.assign(st.x, st.x + st.n * Slots(sim).bs);
+  RestoreState(sim, st);
+  return Rhs(sim);
+}
+
+// a perturbed scene run to its end, which must not fail
+static CsphSim *RunPerturbed(const std::string &opts)
+{
+  CsphSim *sim = MakeSim(opts);
+  REQUIRE(sim);
+  Perturb(sim);
+  PetscBool failed = PETSC_TRUE;
+  REQUIRE(CsphSimRun(sim, &failed) == 0);
+  REQUIRE(!failed);
+  return sim;
 }
 
 // Relative imbalance of sum_a m_a dQ_a/dt for Q = U^x (planar only), U^y|U^z, E.
@@ -212,12 +235,7 @@ TEST_CASE("total z-momentum and energy stay conserved over TS steps", "[conserva
                          "-ts_type rk -ts_rk_type 3bs -ts_adapt_type basic", "-ts_type ssp"}) {
     std::string opts = Blob("axisymmetric", "harmonic") +
                        " -csph_t_end 0.05 -csph_snapshots 1 -csph_output test-output/conservation " + ts;
-    CsphSim *sim = MakeSim(opts);
-    REQUIRE(sim);
-    Perturb(sim);
-    PetscBool failed = PETSC_TRUE;
-    REQUIRE(CsphSimRun(sim, &failed) == 0);
-    REQUIRE(!failed);
+    CsphSim          *sim = RunPerturbed(opts);
     const CsphTotals &t0 = sim->out.tot0, &t1 = sim->out.tot_last;
     const double      ps = std::sqrt(2 * t0.mass * t0.energy);
     INFO(ts << ": " << sim->ti.loop.step << " steps");
@@ -240,14 +258,11 @@ TEST_CASE("internal-energy form and two-shock solver keep the pair exchange cons
          {" -csph_energy internal", " -csph_energy internal -csph_riemann shock", " -csph_riemann shock"}) {
       CsphSim *sim = MakeSim(Blob("axisymmetric", "harmonic") + variant + extra);
       REQUIRE(sim);
-      const bool  internal = sim->ph.energy == CSPH_ENERGY_INTERNAL;
-      const Slots S(sim);
-      Perturb(sim);
-      State               st = GetState(sim);
-      std::vector<double> x(st.x, st.x + st.n * S.bs);
-      RestoreState(sim, st);
-      auto   f    = Rhs(sim);
-      double s[4] = {0, 0, 0, 0};
+      const bool          internal = sim->ph.energy == CSPH_ENERGY_INTERNAL;
+      const Slots         S(sim);
+      std::vector<double> x;
+      auto                f    = PerturbedRhs(sim, x);
+      double              s[4] = {0, 0, 0, 0};
       for (PetscInt i = 0; i < NOwn(sim); i++) {
         const double m = Mass(sim, i), *fi = &f[i * S.bs], *xi = &x[i * S.bs];
         const double dE = fi[S.E] + (internal ? xi[S.ux] * fi[S.ux] + xi[S.uy] * fi[S.uy] : 0.0);
@@ -262,6 +277,82 @@ TEST_CASE("internal-energy form and two-shock solver keep the pair exchange cons
       CHECK(std::fabs(s[2]) / s[3] < 1e-13);
       CsphSimDestroy(&sim);
     }
+}
+
+// A perturbed gas on the axis: every particle near r = 0 is in the axis zone or its blend.
+static std::string AxisBlob(const char *extra)
+{
+  return std::string(kGas) + " -csph_geometry axisymmetric -csph_scheme harmonic -csph_dx 0.02" +
+         " -csph_domain 0,0.4,0,0.2 -csph_bc_ylo periodic -csph_bc_yhi periodic -csph_nbodies 1" +
+         " -csph_body0_box 0,0.4,0,0.2 -csph_body0_rho 1 -csph_body0_p 1" + extra;
+}
+
+TEST_CASE("the axis zone conserves total energy per RHS with -csph_axis_energy exchange", "[conservation][axis]")
+{
+  // docs/method-notes.md 4: with the scheme's symmetric pair factor in every energy exchange and no
+  // energy source, sum m dE vanishes (mirror pairs: the pair a-b' and its image b-a' cancel, the
+  // self-image pair does no work). Strain and momentum are those of the blend (the zone's z-momentum is not conserved
+  // either way).
+  for (const char *variant : kVariants)
+    for (const char *energy : {" -csph_energy total", " -csph_energy internal", " -csph_energy dual"}) {
+      double              s[2][4];
+      std::vector<double> fz[2];
+      for (int mode = 0; mode < 2; mode++) {
+        CsphSim *sim = MakeSim(AxisBlob(variant) + energy +
+                               (mode ? " -csph_axis_energy exchange" : " -csph_axis_energy blend"));
+        REQUIRE(sim);
+        const Slots         S(sim);
+        std::vector<double> x;
+        auto                f        = PerturbedRhs(sim, x);
+        const bool          internal = sim->ph.energy == CSPH_ENERGY_INTERNAL;
+        double              zone     = 0;
+        for (int k = 0; k < 4; k++) s[mode][k] = 0;
+        for (PetscInt i = 0; i < NOwn(sim); i++) {
+          const double m = Mass(sim, i), *fi = &f[i * S.bs], *xi = &x[i * S.bs];
+          const double dE = fi[S.E] + (internal ? xi[S.ux] * fi[S.ux] + xi[S.uy] * fi[S.uy] : 0.0);
+          if (S.eint >= 0) // the dual form's e: the same exchange, de = dE - U.dU
+            CHECK(std::fabs(fi[S.eint] - (fi[S.E] - xi[S.ux] * fi[S.ux] - xi[S.uy] * fi[S.uy])) <
+                  1e-12 * (1 + std::fabs(fi[S.E])));
+          s[mode][0] += m * fi[S.uy];
+          s[mode][1] += std::fabs(m * fi[S.uy]);
+          s[mode][2] += m * dE;
+          s[mode][3] += std::fabs(m * dE);
+          zone = std::fmax(zone, Rec(sim, i).beta);
+          fz[mode].push_back(fi[S.uy]);
+          fz[mode].push_back(fi[S.ux]);
+          fz[mode].push_back(fi[S.eps]);
+        }
+        GlobalSum(s[mode], 4);
+        CHECK(GlobalMax(zone) == 1.0);
+        CsphSimDestroy(&sim);
+      }
+      INFO(variant << energy << ": energy imbalance blend " << std::fabs(s[0][2]) / s[0][3] << ", exchange "
+                   << std::fabs(s[1][2]) / s[1][3]);
+      CHECK(std::fabs(s[0][2]) / s[0][3] > 1e-6); // the talk's switch does not conserve
+      CHECK(std::fabs(s[1][2]) / s[1][3] < 1e-13);
+      // momentum and strain are untouched by the option (bit for bit)
+      REQUIRE(fz[0].size() == fz[1].size());
+      for (size_t k = 0; k < fz[0].size(); k++) CHECK(fz[0][k] == fz[1][k]);
+    }
+}
+
+TEST_CASE("the dual energy form conserves total energy over TS steps next to the axis", "[conservation][ts][axis]")
+{
+  // -csph_axis_energy exchange makes the pair exchange conservative; the internal form then loses
+  // the RK error of the kinetic energy (E - U^2/2 is not what it evolves), the dual form keeps E
+  for (const char *energy : {"internal", "dual"}) {
+    std::string opts =
+      AxisBlob(" -csph_t_end 0.03 -csph_snapshots 1 -csph_output test-output/conservation_axis -csph_energy ") + energy;
+    CsphSim          *sim = RunPerturbed(opts);
+    const CsphTotals &t0 = sim->out.tot0, &t1 = sim->out.tot_last;
+    const double      drift = std::fabs(t1.energy - t0.energy) / t0.energy;
+    PetscPrintf(PETSC_COMM_WORLD, "axis blob, -csph_energy %s: %d steps, energy drift %.3e\n", energy,
+                (int)sim->ti.loop.step, drift);
+    CHECK(sim->ti.loop.step > 5);
+    if (std::string(energy) == "dual") CHECK(drift < 1e-13);
+    else CHECK(drift > 1e-12); // the RK error the dual form removes
+    CsphSimDestroy(&sim);
+  }
 }
 
 TEST_CASE("a cold gas in uniform motion keeps its density and velocity in every variant", "[uniform][cold]")

@@ -83,6 +83,58 @@ TEST_CASE("Tait EOS: P(rho0) = 0, c^2 = dP/drho by finite differences, tension c
   CsphMaterialsDestroy(&m);
 }
 
+TEST_CASE("Mie-Grueneisen EOS: Hugoniot points, c^2 along an isentrope by finite differences, tension cap", "[units]")
+{
+  PetscOptionsClear(nullptr);
+  // PMMA, linear Us-Up fit (Marsh 1980, docs/materials.md): rho0 1186, c0 2600, s 1.52, Gamma0 0.97
+  PetscOptionsInsertString(nullptr,
+                           "-csph_materials pmma -csph_material_pmma_eos miegruneisen "
+                           "-csph_material_pmma_rho0 1186 -csph_material_pmma_c0 2600 -csph_material_pmma_s 1.52 "
+                           "-csph_material_pmma_Gamma0 0.97 -csph_material_pmma_pcut -1e9");
+  CsphMaterials m;
+  REQUIRE(CsphMaterialsSetFromOptions(PETSC_COMM_WORLD, 0.0, &m) == 0);
+  const CsphMaterial *pm = &m.mat[0];
+  double              P, c, Pp, Pm, cc;
+  CsphMaterialEval(pm, 1186, 0, &P, &c);
+  CHECK(P == 0.0);
+  CHECK(c == Approx(2600).epsilon(1e-14)); // the bulk sound speed at rest
+  // a shock from rest with particle speed up: Us = c0 + s up, rho = rho0 Us/(Us - up), P = rho0 Us up,
+  // e = up^2/2 (Rankine-Hugoniot); the EOS reproduces it to round-off
+  for (double up : {100.0, 1000.0, 2000.0}) {
+    const double Us = 2600 + 1.52 * up, rho = 1186 * Us / (Us - up);
+    CsphMaterialEval(pm, rho, 0.5 * up * up, &P, &c);
+    CHECK(P == Approx(1186 * Us * up).epsilon(1e-12));
+  }
+  // c^2 = dP/drho along an isentrope (de = P/rho^2 drho), central differences: error O(h^2)
+  for (double rho : {1150.0, 1500.0, 2000.0})
+    for (double e : {0.0, 1e5, 1e6}) {
+      CsphMaterialEval(pm, rho, e, &P, &c);
+      const double h = 1e-5 * rho, de = P / (rho * rho) * h;
+      CsphMaterialEval(pm, rho + h, e + de, &Pp, &cc);
+      CsphMaterialEval(pm, rho - h, e - de, &Pm, &cc);
+      CHECK(c * c == Approx((Pp - Pm) / (2 * h)).epsilon(1e-7));
+      CsphMaterialEval(pm, rho, pm->ops.energy(pm, rho, P), &Pp, &cc);
+      CHECK(Pp == Approx(P).epsilon(1e-12)); // energy(rho, P) round trip
+    }
+  // the tension and compression branches join at rho0 with the same slope c0^2 (one-sided differences)
+  const double h0 = 1e-6 * 1186;
+  CsphMaterialEval(pm, 1186 + h0, 0, &Pp, &cc);
+  CsphMaterialEval(pm, 1186 - h0, 0, &Pm, &cc);
+  CHECK(Pp / h0 == Approx(2600.0 * 2600.0).epsilon(1e-5));
+  CHECK(-Pm / h0 == Approx(2600.0 * 2600.0).epsilon(1e-5));
+  // past eta_max = 0.9/s the reference continues along its tangent: P continuous there
+  const double rmax = 1186 / (1 - 0.9 / 1.52);
+  CsphMaterialEval(pm, rmax * (1 - 1e-9), 0, &Pm, &cc);
+  CsphMaterialEval(pm, rmax * (1 + 1e-9), 0, &Pp, &cc);
+  CHECK(Pp == Approx(Pm).epsilon(1e-6));
+  CHECK(cc > 0);
+  CsphMaterialEval(pm, 900, 0, &P, &c); // tension below the spall pressure: held at the cut-off
+  CHECK(P == -1e9);
+  CHECK(m.pmin[0] == -1e9);
+  CHECK(m.shock_s[0] == Approx(1.52)); // the material's own Hugoniot slope for the two-shock impedance
+  CsphMaterialsDestroy(&m);
+}
+
 // L = R diag(l1, l2) R^T
 static void SymFromEig(double l1, double l2, double th, PetscReal L[3])
 {
@@ -176,4 +228,34 @@ TEST_CASE("field table: the swarm fields come first, every snapshot field is in 
   CHECK(t[0] == 1);
   CHECK(t[1] == -2);
   CHECK(t[2] == 3);
+}
+
+TEST_CASE("density diagnostic: zero on a uniform lattice, the deficit of an evolved density that is too low",
+          "[units][diagnostic]")
+{
+  // the kernel sum of the neighbours' volumes is 1 where the evolved densities tile the space (to
+  // the cubic spline's lattice quadrature, eta = 1.2: measured 2.4e-4 on the acoustic wave); with
+  // every eps raised by ln(4/3) the evolved density is 25 % low and the diagnostic must say so
+  CsphSim *sim = MakeSim(
+    " -csph_materials gas -csph_progress 0 -csph_geometry planar -csph_dx 0.02 -csph_domain 0,0.4,0,0.4"
+    " -csph_bc_xlo periodic -csph_bc_xhi periodic -csph_bc_ylo periodic -csph_bc_yhi periodic"
+    " -csph_nbodies 1 -csph_body0_box 0,0.4,0,0.4 -csph_body0_rho 1 -csph_body0_p 1");
+  REQUIRE(sim);
+  for (double shift : {0.0, std::log(4.0 / 3.0)}) {
+    State       s = GetState(sim);
+    const Slots S(sim);
+    for (PetscInt i = 0; i < s.n; i++) s.x[i * S.bs + S.eps] = shift;
+    std::vector<PetscReal> own(s.n + 1);
+    std::vector<PetscBool> interior(s.n + 1);
+    REQUIRE(CsphRHSOwnDensity(&sim->rhs, s.x, own.data(), interior.data()) == 0);
+    double worst = 0;
+    for (PetscInt i = 0; i < s.n; i++) {
+      CHECK(interior[i]); // a periodic box has no surface
+      worst = std::fmax(worst, std::fabs(Rec(sim, i).rho / own[i] - 1.0 - (shift > 0 ? -0.25 : 0.0)));
+    }
+    RestoreState(sim, s);
+    INFO("eps shift " << shift << ": largest deviation of rho/rho_own - 1 from the expected " << worst);
+    CHECK(worst < 2e-3);
+  }
+  CsphSimDestroy(&sim);
 }

@@ -14,6 +14,7 @@ extern "C" {
 typedef struct {
   PetscInt   cap;
   PetscReal *rho, *e, *P, *c;
+  PetscReal *derr;   /* rho / rho_own - 1 (snapshots: CsphRHSOwnDensity) */
   CsphPart  *rec;    /* pair records (allocated with CsphViewReserve(..., PETSC_TRUE)) */
   PetscInt  *matidx; /* particles grouped by material */
   PetscInt   matstart[CSPH_MAX_MATERIALS + 1];

@@ -4,6 +4,7 @@
 #ifndef CSPH_EOS_H
 #define CSPH_EOS_H
 #include <petscsys.h>
+#include <csph/options.h>
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -42,9 +43,17 @@ PETSC_EXTERN PetscErrorCode    CsphEOSRegisterAll(void);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_Ideal(CsphMaterial *m);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_Stiffened(CsphMaterial *m);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_Tait(CsphMaterial *m);
+PETSC_EXTERN PetscErrorCode CsphEOSCreate_MieGruneisen(CsphMaterial *m);
 
 /* The destroy of an EOS whose data is one PetscMalloc'ed block */
 PETSC_EXTERN PetscErrorCode CsphEOSDestroyData(CsphMaterial *m);
+/* Allocates zeroed data of the given size for m and installs the ops table (the EOS create functions) */
+PETSC_EXTERN PetscErrorCode CsphEOSCreateWith(CsphMaterial *m, size_t datasize, const CsphEOSOps *ops);
+/* An EOS parameter -csph_material_<name>_<key>, checked against range (inside SetFromOptions) */
+PETSC_EXTERN PetscErrorCode CsphMaterialOptionReal(PetscOptionItems *, const CsphMaterial *m, const char *key,
+                                                   const char *help, PetscReal def, PetscReal *v, CsphRange range);
+#define CsphMaterialReal(m, key, help, def, v, range) \
+  CsphMaterialOptionReal(PetscOptionsObject, m, key, help, def, v, range)
 /* Scalar convenience for tests and set-up */
 PETSC_EXTERN void CsphMaterialEval(const CsphMaterial *m, PetscReal rho, PetscReal e, PetscReal *P, PetscReal *c);
 

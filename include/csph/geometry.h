@@ -23,6 +23,7 @@ typedef struct CsphGeometry CsphGeometry;
 typedef struct {
   const CsphScheme      *scheme; /* as configured (conservative or not) */
   const CsphStateLayout *layout;
+  PetscBool              exchange; /* the energy of the near-axis zone is exchanged by the pairs: no energy source */
 } CsphSourceCtx;
 
 struct CsphGeometry {

@@ -15,6 +15,11 @@ typedef struct {
   PetscInt *order; /* sorted position -> original index */
   PetscInt *cell;  /* original index -> cell (work) */
   PetscInt  cap_cells, cap_n;
+  /* records whose h exceeds hlarge are visited apart (CsphCellWalk): the cells are sized for the
+     others, so a few particles of a large h (near vacuum) do not make the search O(N^2) */
+  PetscReal hlarge;
+  PetscInt  nlarge, cap_large;
+  PetscInt *large; /* their sorted positions, ascending */
 } CsphCellList;
 
 /* Bins n points (x[i*stride + d]) into cells of side `size` on a grid anchored at the origin,
@@ -24,6 +29,9 @@ typedef struct {
 PETSC_EXTERN PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride,
                                               PetscReal size, const PetscInt64 *key);
 PETSC_EXTERN PetscErrorCode CsphCellListDestroy(CsphCellList *cl);
+/* Marks the sorted records (h[k * stride], k < n) with h > hlarge as large. */
+PETSC_EXTERN PetscErrorCode CsphCellListLarge(CsphCellList *cl, PetscInt n, const PetscReal *h, PetscInt stride,
+                                              PetscReal hlarge);
 
 #ifdef __cplusplus
 }

@@ -21,6 +21,12 @@ typedef struct {
   PetscInt  step;
 } CsphLoop;
 
+/* The density of the particles' own volume at a snapshot (CsphRHSOwnDensity) */
+typedef struct {
+  const PetscReal *rho;      /* per local particle */
+  const PetscBool *interior; /* whether its neighbourhood is complete */
+} CsphOwnDensity;
+
 typedef struct {
   MPI_Comm      comm;
   PetscMPIInt   rank, nranks;
@@ -35,8 +41,9 @@ typedef struct {
   PetscReal    *snap_times;
   PetscInt      snap_cap;
   CsphTotals    tot0, tot_last;
-  double        rss0; /* resident set size (bytes) when the run started */
-  CsphView      view; /* derived fields of the snapshots */
+  double        rss0;                  /* resident set size (bytes) when the run started */
+  CsphView      view;                  /* derived fields of the snapshots */
+  PetscReal     derr_worst, derr_time; /* largest |rho/rho_own - 1| of interior particles, when */
   PetscLogEvent ev;
 } CsphOutput;
 
@@ -56,11 +63,12 @@ PETSC_EXTERN PetscErrorCode CsphOutputDestroy(CsphOutput *o);
    there wrote (after a restart, only what lies past the checkpoint). Called after every option
    has been validated. */
 PETSC_EXTERN PetscErrorCode CsphOutputPrepare(CsphOutput *o, PetscBool restarted, const CsphLoop *loop);
-PETSC_EXTERN PetscErrorCode CsphOutputSnapshot(CsphOutput *o, CsphParticles *P, const CsphDeriveCtx *dctx, PetscReal t,
-                                               PetscInt step);
+PETSC_EXTERN PetscErrorCode CsphOutputSnapshot(CsphOutput *o, CsphParticles *P, const CsphDeriveCtx *dctx,
+                                               const CsphOwnDensity *own, PetscReal t, PetscInt step);
 /* Snapshot of explicit state rows (a failed state the swarm does not hold) */
 PETSC_EXTERN PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const PetscReal *rows,
-                                                   const CsphDeriveCtx *dctx, PetscReal t, PetscInt step);
+                                                   const CsphDeriveCtx *dctx, const CsphOwnDensity *own, PetscReal t,
+                                                   PetscInt step);
 PETSC_EXTERN PetscErrorCode CsphOutputDiagnostics(CsphOutput *o, CsphParticles *P, PetscReal t, PetscReal dt,
                                                   PetscInt step, PetscLogDouble wall);
 PETSC_EXTERN PetscErrorCode CsphOutputFinish(CsphOutput *o, const CsphRunSummary *s);

@@ -13,6 +13,19 @@
 extern "C" {
 #endif
 
+/* The contact velocity in the strain equation (eqs. 12, 15; docs/method-notes.md 7c): the talk's
+   U* - U_a, or split into the mean of the two contact states (the exact divergence of linear
+   fields) and the Riemann part U* - mean, exchanged between the pair so that it is neutral in the
+   particles' reference volumes (it then no longer leaves a net expansion behind a shock). */
+typedef enum { CSPH_STRAIN_CONTACT = 0, CSPH_STRAIN_SPLIT = 1 } CsphStrainForm;
+PETSC_EXTERN const char *CsphStrainNames[];
+
+/* The energy terms of pairs touching the near-axis zone: blend (the talk's switch to the
+   parshikov2000 scheme, which does not conserve energy) or exchange (the scheme's own symmetric
+   pair factor, no energy source: total energy conserved; docs/method-notes.md 4). */
+typedef enum { CSPH_AXIS_ENERGY_BLEND = 0, CSPH_AXIS_ENERGY_EXCHANGE = 1 } CsphAxisEnergy;
+PETSC_EXTERN const char *CsphAxisEnergyNames[];
+
 typedef struct {
   const CsphGeometry *geom;
   CsphScheme          scheme; /* as configured */
@@ -23,6 +36,9 @@ typedef struct {
   PetscInt            reconstruction, correction; /* CSPH_RECON_*, CSPH_CORR_* */
   PetscReal           eta, h_max, axis_zone, axis_blend, kgc_eig_min, shock_s;
   CsphEnergyForm      energy;
+  CsphStrainForm      strain;
+  CsphAxisEnergy      axis_energy;
+  PetscReal           dual_eta;
   CsphMaterials       mats;
 } CsphPhysics;
 

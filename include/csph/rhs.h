@@ -55,6 +55,11 @@ PETSC_EXTERN PetscErrorCode CsphRHSDestroy(CsphRHS *r);
 /* F(X) for the nown owned rows of X. On an inadmissible stage state F = 0 and r->fail is set
    on every rank (collective); the caller rejects the stage. */
 PETSC_EXTERN PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F);
+/* The density of each owned particle's own volume (rho s, s the kernel sum of the neighbours'
+   volumes, 1 where they tile the space) and whether its neighbourhood is complete (not a free
+   surface): an independent check of the density the scheme evolves (snapshot field
+   density_error = rho/rho_own - 1 = 1/s - 1). */
+PETSC_EXTERN PetscErrorCode CsphRHSOwnDensity(CsphRHS *r, const PetscReal *X, PetscReal *rho_own, PetscBool *interior);
 /* The passes, for tests */
 PETSC_EXTERN PetscErrorCode CsphRHSNeighbours(CsphRHS *r);
 PETSC_EXTERN PetscErrorCode CsphRHSGradients(CsphRHS *r);

@@ -45,6 +45,11 @@ static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, 
   /* from the mean velocity: F is piecewise quadratic in u, so Newton is exact in one step on a
      linear (acoustic) piece; the acoustic guess itself is useless when both Z are near zero */
   PetscReal u = 0.5 * (l->U + r->U);
+  /* converged when the step is round-off of the velocity scale, which includes the velocity a
+     pressure difference drives ((P_l + P_r)/(Z_l + Z_r) ~ c): near rest (U ~ 0) a tolerance on
+     |U| alone is never met, and every pair took all 30 iterations (disk_in_gas 6 times slower) */
+  const PetscReal vs = PetscAbsReal(l->U) + PetscAbsReal(r->U) +
+                       (PetscAbsReal(l->P) + PetscAbsReal(r->P)) / (Zl + Zr + al + ar + CSPH_Z_TINY);
   for (int it = 0; it < 30; it++) {
     const PetscReal wl = l->U - u, wr = u - r->U, pl = PetscMax(wl, 0), pr = PetscMax(wr, 0);
     const PetscReal F  = l->P + (Zl + al * pl) * wl - r->P - (Zr + ar * pr) * wr;
@@ -53,7 +58,7 @@ static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, 
     const PetscReal du = F / dF;
     if (PetscIsInfOrNanReal(u + du)) break;
     u += du;
-    if (PetscAbsReal(du) <= 1e-13 * (PetscAbsReal(l->U) + PetscAbsReal(r->U) + PetscAbsReal(u)) + 1e-300) break;
+    if (PetscAbsReal(du) <= 1e-13 * (vs + PetscAbsReal(u)) + 1e-300) break;
   }
   l->Z = Zl + al * PetscMax(l->U - u, 0);
   r->Z = Zr + ar * PetscMax(u - r->U, 0);

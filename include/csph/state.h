@@ -11,9 +11,12 @@ extern "C" {
 #endif
 
 /* What the energy slot holds: E = e + |U|^2/2 (the talk's eqs. 14, 17; total energy conserved
-   to round-off by every RK step) or e (same semi-discrete exchange, de = dE - U.dU; e cannot go
-   negative through the O(dt^2) kinetic-energy error of E - |U|^2/2). */
-typedef enum { CSPH_ENERGY_TOTAL = 0, CSPH_ENERGY_INTERNAL = 1 } CsphEnergyForm;
+   to round-off by every RK step), or e (same semi-discrete exchange, de = dE - U.dU; e cannot go
+   negative through the O(dt^2) kinetic-energy error of E - |U|^2/2), or both (dual: E in the
+   energy slot, conserved exactly, and e tracked beside it; the pressure takes e = E - |U|^2/2
+   where that is at least -csph_dual_eta of E, the tracked e where the flow is so cold or so fast
+   that E - |U|^2/2 is mostly the error of two large numbers; docs/method-notes.md 9). */
+typedef enum { CSPH_ENERGY_TOTAL = 0, CSPH_ENERGY_INTERNAL = 1, CSPH_ENERGY_DUAL = 2 } CsphEnergyForm;
 PETSC_EXTERN const char *CsphEnergyNames[];
 
 /* Physical unit of a block, for the error norm of adaptive time steps (CsphStateTolerances). */
@@ -41,7 +44,9 @@ typedef struct {
   PetscInt       x, u, eps, E;    /* offsets: position (dim), velocity (dim), log volumetric strain, energy */
   PetscInt       stress, nstress; /* deviatoric stress (symmetric, CSPH_NSYM or more): -1, 0 if absent */
   PetscInt       plastic;         /* equivalent plastic strain: -1 if absent */
+  PetscInt       eint;            /* tracked internal energy of the dual form: -1 if absent */
   CsphEnergyForm energy;
+  PetscReal      dual_eta; /* dual form: E - |U|^2/2 is used where it is >= dual_eta E */
   PetscInt       nblock;
   CsphStateBlock block[CSPH_MAX_BLOCKS];
 } CsphStateLayout;
@@ -54,6 +59,18 @@ typedef struct {
 
 PETSC_EXTERN PetscErrorCode CsphStateLayoutSetUp(CsphStateLayout *L, CsphEnergyForm energy,
                                                  const CsphStateNeeds *needs);
+/* Specific internal energy of a state row with kinetic energy k (the energy form decides) */
+static inline PetscReal CsphStateInternal(const CsphStateLayout *L, const PetscReal *s, PetscReal k)
+{
+  if (L->energy == CSPH_ENERGY_INTERNAL) return s[L->E];
+  if (L->energy == CSPH_ENERGY_DUAL) {
+    const PetscReal eE = s[L->E] - k;
+    return eE >= L->dual_eta * s[L->E] ? eE : s[L->eint];
+  }
+  return s[L->E] - k;
+}
+/* Dual form, after a step: the tracked e takes E - |U|^2/2 wherever the pressure uses that */
+PETSC_EXTERN void CsphStateDualSync(const CsphStateLayout *L, PetscInt n, PetscReal *st);
 
 /* Reference scales of each unit (a length, a velocity, a stress): the absolute tolerance of a
    block is atol times its scale, so an adaptive error norm never mixes metres and pascals. */

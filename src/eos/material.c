@@ -12,6 +12,7 @@ PetscErrorCode CsphEOSRegisterAll(void)
   PetscCall(CsphRegister(&CsphEOSList, "ideal", CsphEOSCreate_Ideal));
   PetscCall(CsphRegister(&CsphEOSList, "stiffened", CsphEOSCreate_Stiffened));
   PetscCall(CsphRegister(&CsphEOSList, "tait", CsphEOSCreate_Tait));
+  PetscCall(CsphRegister(&CsphEOSList, "miegruneisen", CsphEOSCreate_MieGruneisen));
   PetscFunctionReturn(0);
 }
 
@@ -19,6 +20,25 @@ PetscErrorCode CsphEOSDestroyData(CsphMaterial *m)
 {
   PetscFunctionBegin;
   PetscCall(PetscFree(m->data));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphEOSCreateWith(CsphMaterial *m, size_t datasize, const CsphEOSOps *ops)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscCalloc(datasize, &m->data));
+  m->ops = *ops;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphMaterialOptionReal(PetscOptionItems *PetscOptionsObject, const CsphMaterial *m, const char *key,
+                                      const char *help, PetscReal def, PetscReal *v, CsphRange range)
+{
+  char opt[128];
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_material_%s_%s", m->name, key));
+  PetscCall(CsphOptionsReal(opt, help, def, v, range, NULL));
   PetscFunctionReturn(0);
 }
 

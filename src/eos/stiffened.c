@@ -43,42 +43,30 @@ static PetscReal ShockSlope(const CsphMaterial *m)
 static PetscErrorCode Gamma(PetscOptionItems *PetscOptionsObject, CsphMaterial *m)
 {
   Stiffened *d = (Stiffened *)m->data;
-  char       opt[128];
 
   PetscFunctionBegin;
-  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_material_%s_gamma", m->name));
-  PetscCall(CsphOptionsReal(opt, "Adiabatic exponent", 1.4, &d->gamma,
-                            CSPH_RANGE(1.0, PETSC_MAX_REAL, PETSC_TRUE, PETSC_FALSE), NULL));
+  PetscCall(CsphMaterialReal(m, "gamma", "Adiabatic exponent", 1.4, &d->gamma,
+                             CSPH_RANGE(1.0, PETSC_MAX_REAL, PETSC_TRUE, PETSC_FALSE)));
   PetscFunctionReturn(0);
 }
 
 static PetscErrorCode SetFromOptionsStiffened(PetscOptionItems *PetscOptionsObject, CsphMaterial *m)
 {
   Stiffened *d = (Stiffened *)m->data;
-  char       opt[128];
 
   PetscFunctionBegin;
   PetscCall(Gamma(PetscOptionsObject, m));
-  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_material_%s_pinf", m->name));
-  PetscCall(CsphOptionsReal(opt, "Stiffened-gas pressure constant p_inf", 0.0, &d->pinf, CSPH_NONNEGATIVE, NULL));
+  PetscCall(CsphMaterialReal(m, "pinf", "Stiffened-gas pressure constant p_inf", 0.0, &d->pinf, CSPH_NONNEGATIVE));
   PetscFunctionReturn(0);
 }
 
 static PetscErrorCode Create(CsphMaterial *m, PetscErrorCode (*setfromoptions)(PetscOptionItems *, CsphMaterial *))
 {
-  Stiffened *d;
+  const CsphEOSOps ops = {setfromoptions, Eval, Energy, Pmin, ShockSlope, CsphEOSDestroyData};
 
   PetscFunctionBegin;
-  PetscCall(PetscNew(&d));
-  d->gamma              = 1.4;
-  d->pinf               = 0.0;
-  m->data               = d;
-  m->ops.setfromoptions = setfromoptions;
-  m->ops.eval           = Eval;
-  m->ops.energy         = Energy;
-  m->ops.pmin           = Pmin;
-  m->ops.shock_slope    = ShockSlope;
-  m->ops.destroy        = CsphEOSDestroyData;
+  PetscCall(CsphEOSCreateWith(m, sizeof(Stiffened), &ops));
+  ((Stiffened *)m->data)->gamma = 1.4;
   PetscFunctionReturn(0);
 }
 

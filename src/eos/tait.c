@@ -46,34 +46,19 @@ static PetscReal ShockSlope(const CsphMaterial *m)
 static PetscErrorCode SetFromOptions(PetscOptionItems *PetscOptionsObject, CsphMaterial *m)
 {
   Tait *d = (Tait *)m->data;
-  char  opt[128];
 
   PetscFunctionBegin;
-  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_material_%s_rho0", m->name));
-  PetscCall(CsphOptionsReal(opt, "Tait: reference density", 1000.0, &d->rho0, CSPH_POSITIVE, NULL));
-  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_material_%s_B", m->name));
-  PetscCall(CsphOptionsReal(opt, "Tait: pressure constant B = rho0 c0^2 / n", 3.07e8, &d->B, CSPH_POSITIVE, NULL));
-  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_material_%s_n", m->name));
-  PetscCall(CsphOptionsReal(opt, "Tait: exponent n", 7.0, &d->n,
-                            CSPH_RANGE(1.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));
-  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_material_%s_pcut", m->name));
-  PetscCall(CsphOptionsReal(opt, "Tait: lowest (cut-off, tension) pressure, <= 0 (default -B/10)", -0.1 * d->B,
-                            &d->pcut, CSPH_RANGE(-PETSC_MAX_REAL, 0.0, PETSC_FALSE, PETSC_FALSE), NULL));
+  PetscCall(CsphMaterialReal(m, "rho0", "Tait: reference density", 1000.0, &d->rho0, CSPH_POSITIVE));
+  PetscCall(CsphMaterialReal(m, "B", "Tait: pressure constant B = rho0 c0^2 / n", 3.07e8, &d->B, CSPH_POSITIVE));
+  PetscCall(CsphMaterialReal(m, "n", "Tait: exponent n", 7.0, &d->n,
+                             CSPH_RANGE(1.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE)));
+  PetscCall(CsphMaterialReal(m, "pcut", "Tait: lowest (cut-off, tension) pressure, <= 0 (default -B/10)", -0.1 * d->B,
+                             &d->pcut, CSPH_RANGE(-PETSC_MAX_REAL, 0.0, PETSC_FALSE, PETSC_FALSE)));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode CsphEOSCreate_Tait(CsphMaterial *m)
 {
-  Tait *d;
-
-  PetscFunctionBegin;
-  PetscCall(PetscNew(&d));
-  m->data               = d;
-  m->ops.setfromoptions = SetFromOptions;
-  m->ops.eval           = Eval;
-  m->ops.energy         = Energy;
-  m->ops.pmin           = Pmin;
-  m->ops.shock_slope    = ShockSlope;
-  m->ops.destroy        = CsphEOSDestroyData;
-  PetscFunctionReturn(0);
+  static const CsphEOSOps ops = {SetFromOptions, Eval, Energy, Pmin, ShockSlope, CsphEOSDestroyData};
+  return CsphEOSCreateWith(m, sizeof(Tait), &ops);
 }

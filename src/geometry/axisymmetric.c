@@ -36,9 +36,12 @@ static void Sources(const CsphSourceCtx *ctx, PetscInt n, const CsphPart *pu, Pe
     PetscReal      *f  = &F[i * L->bs];
     const PetscReal ir = 1.0 / p->r, ur = p->u[0];
     const PetscReal w0 = ctx->scheme->conservative ? p->beta : 1.0; /* weight of the f = 1 scheme */
+    /* with the zone's energy exchanged by the pairs (a conservative scheme's own factor), the
+       energy equation is eq. 14 with condition 2: no source */
+    const PetscReal wE = ctx->scheme->conservative && ctx->exchange ? 0.0 : w0;
     f[L->eps] += ur * ir;
     f[L->u] += (1.0 - w0) * p->P / p->rho * ir;
-    f[L->E] -= w0 * p->P * ur / p->rho * ir;
+    f[L->E] -= wE * p->P * ur / p->rho * ir;
   }
 }
 

@@ -229,7 +229,7 @@ static PetscErrorCode WriteXDMF(CsphOutput *o, PetscInt N, PetscInt bs)
 }
 
 PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const PetscReal *rows, const CsphDeriveCtx *dctx,
-                                      PetscReal t, PetscInt step)
+                                      const CsphOwnDensity *own, PetscReal t, PetscInt step)
 {
   const CsphStateLayout *L = &P->layout;
   PetscInt               n, *perm, *sid, bad;
@@ -249,6 +249,19 @@ PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const Pet
     if (CsphConstantsOffset[f]) *CsphConstantsArray(&k, f) = sw[f];
   PetscCall(CsphViewReserve(&o->view, n, PETSC_TRUE));
   CsphDerive(dctx, n, 0, rows, &k, &o->view, o->view.rec, &hmax, &bad);
+  {
+    /* the evolved density against the density of the particles' own volume */
+    PetscReal worst = 0.0;
+    for (PetscInt i = 0; i < n; i++) {
+      o->view.derr[i] = own ? o->view.rho[i] / own->rho[i] - 1.0 : 0.0;
+      if (own && own->interior[i]) worst = PetscMax(worst, PetscAbsReal(o->view.derr[i]));
+    }
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPIU_REAL, MPIU_MAX, o->comm));
+    if (worst > o->derr_worst) {
+      o->derr_worst = worst;
+      o->derr_time  = t;
+    }
+  }
   PetscCall(CsphSortIds(n, k.id, &perm, &sid));
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/snap_%04" PetscInt_FMT ".h5", o->outdir, o->snap));
   PetscCall(CsphH5Create(o->comm, path, &file));
@@ -272,10 +285,10 @@ PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const Pet
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CsphOutputSnapshot(CsphOutput *o, CsphParticles *P, const CsphDeriveCtx *dctx, PetscReal t,
-                                  PetscInt step)
+PetscErrorCode CsphOutputSnapshot(CsphOutput *o, CsphParticles *P, const CsphDeriveCtx *dctx, const CsphOwnDensity *own,
+                                  PetscReal t, PetscInt step)
 {
-  return CsphOutputSnapshotRows(o, P, NULL, dctx, t, step);
+  return CsphOutputSnapshotRows(o, P, NULL, dctx, own, t, step);
 }
 
 PetscErrorCode CsphTotalsCompute(MPI_Comm comm, const CsphStateLayout *L, PetscInt n, const PetscReal *st,
@@ -367,8 +380,10 @@ PetscErrorCode CsphOutputFinish(CsphOutput *o, const CsphRunSummary *s)
             "\"imbalance_max\": %.4f,\n  \"repartitions\": %d,\n",
             s->balance, (double)s->imbalance0, (double)s->imbalance, (double)s->imbalance_max, (int)s->repartitions);
     fprintf(f,
-            "  \"particle_steps_per_second_per_core\": %.6e,\n  \"peak_rss_bytes\": %.0f,\n  \"bytes_per_particle\": "
+            "  \"density_error_worst\": %.6e,\n  \"density_error_worst_time\": %.9g,\n  "
+            "\"particle_steps_per_second_per_core\": %.6e,\n  \"peak_rss_bytes\": %.0f,\n  \"bytes_per_particle\": "
             "%.1f\n}\n",
+            (double)o->derr_worst, (double)o->derr_time,
             s->wall > 0 ? (double)s->particles * s->steps_segment / (s->wall * o->nranks) : 0.0, mem[1],
             mem[0] / (double)s->particles);
     fclose(f);

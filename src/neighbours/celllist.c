@@ -75,9 +75,31 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode CsphCellListLarge(CsphCellList *cl, PetscInt n, const PetscReal *h, PetscInt stride, PetscReal hlarge)
+{
+  PetscFunctionBegin;
+  cl->hlarge = hlarge;
+  cl->nlarge = 0;
+  for (PetscInt k = 0; k < n; k++)
+    if (h[k * stride] > hlarge) {
+      if (cl->nlarge == cl->cap_large) {
+        PetscInt *l;
+        cl->cap_large = 2 * cl->cap_large + 64;
+        PetscCall(PetscMalloc1(cl->cap_large, &l));
+        if (cl->nlarge) PetscCall(PetscArraycpy(l, cl->large, cl->nlarge));
+        PetscCall(PetscFree(cl->large));
+        cl->large = l;
+      }
+      cl->large[cl->nlarge++] = k;
+    }
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode CsphCellListDestroy(CsphCellList *cl)
 {
   PetscFunctionBegin;
+  PetscCall(PetscFree(cl->large));
+  cl->cap_large = cl->nlarge = 0;
   PetscCall(PetscFree(cl->start));
   PetscCall(PetscFree2(cl->order, cl->cell));
   cl->cap_cells = cl->cap_n = 0;

@@ -2,7 +2,7 @@
 #include <csph/derive.h>
 #include <stddef.h>
 
-const char *CsphEnergyNames[] = {"total", "internal", NULL};
+const char *CsphEnergyNames[] = {"total", "internal", "dual", NULL};
 
 /* name, components, memory type, file type, source, where, flags, mirror parity */
 const CsphField CsphFields[] = {
@@ -25,6 +25,8 @@ const CsphField CsphFields[] = {
   {"internal_energy", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_VIEW, offsetof(CsphView, e), CSPH_FIELD_F_SNAPSHOT,
    CSPH_PARITY_SCALAR},
   {"h", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_RECORD, offsetof(CsphPart, h), CSPH_FIELD_F_SNAPSHOT,
+   CSPH_PARITY_SCALAR},
+  {"density_error", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_VIEW, offsetof(CsphView, derr), CSPH_FIELD_F_SNAPSHOT,
    CSPH_PARITY_SCALAR},
   {"rank", 1, PETSC_INT, CSPH_H5_INT32, CSPH_AT_RANK, 0, CSPH_FIELD_F_SNAPSHOT, CSPH_PARITY_SCALAR},
 };
@@ -76,20 +78,34 @@ PetscErrorCode CsphStateLayoutSetUp(CsphStateLayout *L, CsphEnergyForm energy, c
 {
   PetscFunctionBegin;
   PetscCall(PetscMemzero(L, sizeof(*L)));
-  L->dim     = CSPH_DIM;
-  L->energy  = energy;
-  L->stress  = -1;
-  L->plastic = -1;
+  L->dim      = CSPH_DIM;
+  L->energy   = energy;
+  L->stress   = -1;
+  L->plastic  = -1;
+  L->eint     = -1;
+  L->dual_eta = 1e-3;
   AddBlock(L, "position", CSPH_DIM, CSPH_UNIT_LENGTH, CSPH_PARITY_VECTOR, &L->x);
   AddBlock(L, "velocity", CSPH_DIM, CSPH_UNIT_VELOCITY, CSPH_PARITY_VECTOR, &L->u);
   AddBlock(L, "eps", 1, CSPH_UNIT_STRAIN, CSPH_PARITY_SCALAR, &L->eps);
   AddBlock(L, "energy", 1, CSPH_UNIT_SPECIFIC_ENERGY, CSPH_PARITY_SCALAR, &L->E);
+  if (energy == CSPH_ENERGY_DUAL)
+    AddBlock(L, "internal_energy", 1, CSPH_UNIT_SPECIFIC_ENERGY, CSPH_PARITY_SCALAR, &L->eint);
   if (needs && needs->stress > 0) {
     AddBlock(L, "stress", needs->stress, CSPH_UNIT_STRESS, CSPH_PARITY_SYMTENSOR, &L->stress);
     L->nstress = needs->stress;
   }
   if (needs && needs->plastic) AddBlock(L, "plastic_strain", 1, CSPH_UNIT_STRAIN, CSPH_PARITY_SCALAR, &L->plastic);
   PetscFunctionReturn(0);
+}
+
+void CsphStateDualSync(const CsphStateLayout *L, PetscInt n, PetscReal *st)
+{
+  if (L->energy != CSPH_ENERGY_DUAL) return;
+  for (PetscInt i = 0; i < n; i++) {
+    PetscReal      *s  = &st[i * L->bs];
+    const PetscReal eE = s[L->E] - CsphStateKinetic(L, s);
+    if (eE >= L->dual_eta * s[L->E]) s[L->eint] = eE;
+  }
 }
 
 PetscErrorCode CsphStateTolerances(const CsphStateLayout *L, const CsphScales *s, PetscReal atol, PetscReal rtol,

@@ -7,7 +7,8 @@ PetscErrorCode CsphViewReserve(CsphView *v, PetscInt n, PetscBool records)
   if (n <= v->cap && (!records || v->rec)) PetscFunctionReturn(0);
   PetscCall(CsphViewDestroy(v));
   v->cap = n + n / 8 + 64;
-  PetscCall(PetscMalloc5(v->cap, &v->rho, v->cap, &v->e, v->cap, &v->P, v->cap, &v->c, v->cap, &v->matidx));
+  PetscCall(
+    PetscMalloc6(v->cap, &v->rho, v->cap, &v->e, v->cap, &v->P, v->cap, &v->c, v->cap, &v->matidx, v->cap, &v->derr));
   if (records) PetscCall(PetscMalloc1(v->cap, &v->rec));
   PetscFunctionReturn(0);
 }
@@ -15,7 +16,7 @@ PetscErrorCode CsphViewReserve(CsphView *v, PetscInt n, PetscBool records)
 PetscErrorCode CsphViewDestroy(CsphView *v)
 {
   PetscFunctionBegin;
-  if (v->cap) PetscCall(PetscFree5(v->rho, v->e, v->P, v->c, v->matidx));
+  if (v->cap) PetscCall(PetscFree6(v->rho, v->e, v->P, v->c, v->matidx, v->derr));
   PetscCall(PetscFree(v->rec));
   v->cap = 0;
   PetscFunctionReturn(0);
@@ -29,7 +30,7 @@ void CsphDeriveDensityEnergy(const CsphStateLayout *L, PetscInt n, const PetscRe
     const PetscReal *s = &st[i * L->bs];
     const PetscReal  k = CsphStateKinetic(L, s);
     rho[i]             = rho0[i] * PetscExpReal(-s[L->eps]);
-    e[i]               = L->energy == CSPH_ENERGY_INTERNAL ? s[L->E] : s[L->E] - k;
+    e[i]               = CsphStateInternal(L, s, k);
     /* E - |U|^2/2 of a cold gas (e = 0) carries the round-off of E's pair sums, of order
        1e-13 |U|^2 after a few steps: below 1e-10 of the kinetic energy it is taken as 0 */
     if (e[i] < 0 && e[i] > -1e-10 * k) e[i] = 0;

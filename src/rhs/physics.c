@@ -2,10 +2,13 @@
 #include <csph/physics.h>
 #include <csph/options.h>
 
+const char *CsphStrainNames[]     = {"contact", "split", NULL};
+const char *CsphAxisEnergyNames[] = {"blend", "exchange", NULL};
+
 PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
 {
   char         name[64];
-  PetscInt     energy = CSPH_ENERGY_TOTAL;
+  PetscInt     energy = CSPH_ENERGY_DUAL;
   CsphCreateFn create = NULL;
 
   PetscFunctionBegin;
@@ -25,7 +28,7 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
   PetscCall(CsphOptionsRegistry("-csph_riemann",
                                 "Contact solver: acoustic, shock (two-shock: impedance rho (c + s w) on each wave that "
                                 "compresses, w its velocity jump)",
-                                CsphRiemannList, "acoustic", name, sizeof(name), &create));
+                                CsphRiemannList, "shock", name, sizeof(name), &create));
   PetscCall((*create)(&ph->riemann));
   PetscCall(CsphOptionsReal("-csph_shock_s",
                             "Slope s of the shock Hugoniot U_s = c + s u_p (-csph_riemann shock); 0: the material's "
@@ -62,9 +65,31 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
                             0.25, &ph->kgc_eig_min, CSPH_RANGE(0.0, 1.0, PETSC_TRUE, PETSC_FALSE), NULL));
   PetscCall(CsphOptionsChoice(
     "-csph_energy",
-    "Energy variable of the state: total (exactly conserved) or internal (positive for cold and near-vacuum gas)",
+    "Energy variable of the state: total (E, exactly conserved), internal (e, positive for cold and near-vacuum gas) "
+    "or dual (E exactly conserved and e tracked beside it for the pressure of cold or hypersonic gas)",
     CsphEnergyNames, &energy, NULL));
   ph->energy = (CsphEnergyForm)energy;
+  PetscCall(CsphOptionsReal(
+    "-csph_dual_eta",
+    "Dual energy: the pressure takes E - |U|^2/2 where that is at least this fraction of E, else the tracked e", 1e-3,
+    &ph->dual_eta, CSPH_RANGE(0.0, 1.0, PETSC_FALSE, PETSC_FALSE), NULL));
+  {
+    PetscInt strain = CSPH_STRAIN_SPLIT;
+    PetscCall(CsphOptionsChoice(
+      "-csph_strain",
+      "Contact velocity of the strain equation: contact (the talk's U* - U_a, eqs. 12, 15) or split (mean of the "
+      "contact states, plus U* - mean exchanged neutrally in the reference volumes: the density jump of a shock)",
+      CsphStrainNames, &strain, NULL));
+    ph->strain = (CsphStrainForm)strain;
+  }
+  {
+    PetscInt ae = CSPH_AXIS_ENERGY_EXCHANGE;
+    PetscCall(CsphOptionsChoice("-csph_axis_energy",
+                                "Energy terms of the pairs near the axis: blend (the talk's switch to parshikov2000) "
+                                "or exchange (the scheme's own symmetric factor: total energy conserved)",
+                                CsphAxisEnergyNames, &ae, NULL));
+    ph->axis_energy = (CsphAxisEnergy)ae;
+  }
   PetscOptionsEnd();
   PetscCall(CsphMaterialsSetFromOptions(comm, ph->shock_s, &ph->mats));
   PetscFunctionReturn(0);

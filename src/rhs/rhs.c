@@ -113,29 +113,42 @@ PetscErrorCode CsphFailureAgree(MPI_Comm comm, const CsphStateLayout *L, PetscIn
    halo when it was built: two particles approach by at most twice the largest displacement
    since, so support h_max + 2 max|x - x0| must not pass the reach along any coordinate the
    halo covers (other ranks' cells, or periodic images). Also agrees on h_max (one reduction). */
-static PetscErrorCode HaloReach(CsphRHS *r, PetscInt n, const PetscReal *X, PetscReal hmax, PetscBool *ok)
+static PetscErrorCode HaloReach(CsphRHS *r, PetscInt n, const PetscReal *X, PetscReal hmax, PetscBool *ok,
+                                PetscInt *worst)
 {
   const CsphStateLayout *L    = r->L;
-  PetscReal              v[2] = {hmax, 0.0}, cover = PETSC_MAX_REAL;
+  const PetscReal        sup  = r->ph->kernel.support;
+  PetscReal              v[3] = {hmax, 0.0, 0.0}, cover = PETSC_MAX_REAL, need = -1.0;
   PetscMPIInt            size;
 
   PetscFunctionBegin;
-  if (r->x0)
-    for (PetscInt i = 0; i < n; i++) {
-      PetscReal dx[CSPH_DIM];
+  *worst = -1;
+  for (PetscInt i = 0; i < n; i++) { /* the reach each particle needs: the one that needs most names a failure */
+    PetscReal dx[CSPH_DIM] = {0}, ni;
+    if (r->x0)
       for (int d = 0; d < CSPH_DIM; d++) dx[d] = X[i * L->bs + L->x + d] - r->x0[i * L->bs + L->x + d];
-      v[1] = PetscMax(v[1], CsphDot(dx, dx));
+    v[1] = PetscMax(v[1], CsphDot(dx, dx));
+    ni   = sup * r->rec.p[i].h + 2.0 * PetscSqrtReal(CsphDot(dx, dx));
+    if (ni > need) {
+      need   = ni;
+      *worst = i;
     }
-  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, v, 2, MPIU_REAL, MPIU_MAX, r->comm));
+  }
+  v[2] = need;
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, v, 3, MPIU_REAL, MPIU_MAX, r->comm));
+  if (need < v[2]) *worst = -1;
   r->hmax = v[0];
   PetscCallMPI(MPI_Comm_size(r->comm, &size));
   for (int d = 0; d < CSPH_DIM; d++)
     if (size > 1 || CsphDomainPeriodic(r->dom, d)) cover = PetscMin(cover, r->halo->kreach[d]);
-  *ok = (PetscBool)(r->ph->kernel.support * v[0] + 2.0 * PetscSqrtReal(v[1]) <= cover);
+  *ok = (PetscBool)(sup * v[0] + 2.0 * PetscSqrtReal(v[1]) <= cover);
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
+/* Halo state, derived quantities, admissibility and halo reach, mirror ghosts and cell lists of
+   the state X (owned rows): everything a pass over pairs needs. *ok = PETSC_FALSE (on every rank)
+   when the state cannot be evaluated; r->fail says why. */
+static PetscErrorCode Prepare(CsphRHS *r, const PetscReal *X, PetscBool *ok)
 {
   const CsphStateLayout *L  = r->L;
   const CsphPhysics     *ph = r->ph;
@@ -144,9 +157,9 @@ PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
   PetscReal              hmax;
   PetscInt               bad;
   PetscBool              any, reach = PETSC_TRUE;
+  const PetscInt         zero[CSPH_DIM] = {0};
 
   PetscFunctionBegin;
-  PetscCall(PetscLogEventBegin(r->ev.rhs, 0, 0, 0, 0));
   PetscCall(Reserve(r, n + nh, n + nh));
   PetscCall(PetscArraycpy(r->st, X, (size_t)n * L->bs));
   PetscCall(PetscLogEventBegin(r->ev.halo, 0, 0, 0, 0));
@@ -160,27 +173,66 @@ PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
   PetscCall(PetscLogEventEnd(r->ev.derive, 0, 0, 0, 0));
   PetscCall(CsphFailureAgree(r->comm, L, bad, r->st, &r->view, r->k.id, r->t, NULL, &r->fail, &any));
   if (!any) {
-    PetscCall(HaloReach(r, n, X, hmax, &reach));
-    if (!reach) {
-      r->fail.set = PETSC_TRUE;
-      r->fail.id  = -1;
-      r->fail.t   = r->t;
-      PetscCall(PetscStrncpy(r->fail.what,
-                             "smoothing lengths outgrew the halo within one step (lower -csph_cfl or cap -csph_h_max)",
-                             sizeof(r->fail.what)));
-      any = PETSC_TRUE;
-    }
+    PetscInt worst;
+    PetscCall(HaloReach(r, n, X, hmax, &reach, &worst));
+    if (!reach)
+      PetscCall(CsphFailureAgree(r->comm, L, worst, r->st, &r->view, r->k.id, r->t,
+                                 "smoothing length or motion outgrew the halo within one step (lower -csph_cfl or "
+                                 "cap -csph_h_max)",
+                                 &r->fail, &any));
   }
-  if (any) { /* collective: every rank returns F = 0 and the TS rejects the stage */
+  *ok = (PetscBool)!any;
+  if (any) PetscFunctionReturn(0);
+  for (PetscInt i = 0; i < n + nh; i++)
+    r->rec.key[i] = CsphRecordKey(r->k.id[i], i < n ? CsphImageCode(zero) : r->halo->scode[i - n]);
+  PetscCall(CsphAddMirrors(r->dom, ph->geom, L, ph->kernel.support * r->hmax, &r->rec));
+  PetscCall(Reserve(r, n + nh, r->rec.n));
+  PetscCall(CsphRHSNeighbours(r));
+  PetscFunctionReturn(0);
+}
+
+/* The smoothing length the cells of the pair search are sized for: the largest one, unless a few
+   particles (at most 2 %, or 16) have a much larger h than the rest (near vacuum, a blast centre):
+   then the h above which that few lie, on a grid of quarter octaves below the largest, and those
+   particles are visited apart (CsphCellWalk). Global, from a histogram of the owned particles. */
+#define CSPH_HBINS 64
+static PetscErrorCode SearchH(CsphRHS *r, PetscReal *href)
+{
+  PetscInt64 hist[CSPH_HBINS], total = 0, above = 0;
+  PetscInt   k;
+
+  PetscFunctionBegin;
+  PetscCall(PetscArrayzero(hist, CSPH_HBINS));
+  for (PetscInt i = 0; i < r->rec.nown; i++) {
+    const PetscReal q = 4.0 * PetscLog2Real(r->hmax / r->rec.p[i].h); /* >= 0 */
+    hist[PetscMin(CSPH_HBINS - 1, (PetscInt)PetscMax(0.0, q))]++;
+  }
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, hist, CSPH_HBINS, MPIU_INT64, MPI_SUM, r->comm));
+  for (k = 0; k < CSPH_HBINS; k++) total += hist[k];
+  /* the lowest edge hmax 2^(-k/4) above which no more than the few lie, and not all of them (a
+     scene of a handful of particles has no "rest" to size the cells for otherwise) */
+  for (k = 0; k < CSPH_HBINS - 1 && above + hist[k] <= PetscMax(16, total / 50) && above + hist[k] < total; k++)
+    above += hist[k];
+  /* within 2^(3/4) of the largest: one grid for all, as if no particle were large */
+  *href = k <= 3 ? r->hmax : r->hmax * PetscPowReal(2.0, -0.25 * k);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
+{
+  const CsphStateLayout *L  = r->L;
+  const CsphPhysics     *ph = r->ph;
+  const PetscInt         n  = r->halo->nown;
+  PetscBool              ok;
+
+  PetscFunctionBegin;
+  PetscCall(PetscLogEventBegin(r->ev.rhs, 0, 0, 0, 0));
+  PetscCall(Prepare(r, X, &ok));
+  if (!ok) { /* collective: every rank returns F = 0 and the TS rejects the stage */
     PetscCall(PetscArrayzero(F, (size_t)n * L->bs));
     PetscCall(PetscLogEventEnd(r->ev.rhs, 0, 0, 0, 0));
     PetscFunctionReturn(0);
   }
-  for (PetscInt i = 0; i < n + nh; i++)
-    r->rec.key[i] = CsphRecordKey(r->k.id[i], i < n ? CsphImageCode((PetscInt[CSPH_DIM]){0}) : r->halo->scode[i - n]);
-  PetscCall(CsphAddMirrors(r->dom, ph->geom, L, ph->kernel.support * r->hmax, &r->rec));
-  PetscCall(Reserve(r, n + nh, r->rec.n));
-  PetscCall(CsphRHSNeighbours(r));
   if (CsphPhysicsGradients(ph)) PetscCall(CsphRHSGradients(r));
   PetscCall(CsphRHSPairs(r));
   for (PetscInt k = 0; k < r->rec.n; k++) {
@@ -196,13 +248,75 @@ PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
     for (PetscInt c = L->E + 1; c < L->bs; c++) f[c] = 0.0; /* optional blocks: their physics adds to them */
   }
   {
-    const CsphSourceCtx sctx = {&ph->scheme, L};
+    const CsphSourceCtx sctx = {&ph->scheme, L, (PetscBool)(ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE)};
     ph->geom->sources(&sctx, n, r->rec.p, F);
   }
+  /* the internal energy from the same pair terms: de = dE - U.dU (the internal form in the energy
+     slot, the dual form beside E) */
   if (L->energy == CSPH_ENERGY_INTERNAL)
+    for (PetscInt i = 0; i < n; i++) F[i * L->bs + L->E] -= CsphDot(&X[i * L->bs + L->u], &F[i * L->bs + L->u]);
+  else if (L->energy == CSPH_ENERGY_DUAL)
     for (PetscInt i = 0; i < n; i++)
-      F[i * L->bs + L->E] -= CsphDot(&X[i * L->bs + L->u], &F[i * L->bs + L->u]); /* de = dE - U.dU */
+      F[i * L->bs + L->eint] = F[i * L->bs + L->E] - CsphDot(&X[i * L->bs + L->u], &F[i * L->bs + L->u]);
   PetscCall(PetscLogEventEnd(r->ev.rhs, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+/* How far the evolved density is from the density of the particles' own volume: the kernel sum
+   s_a = sum_b S_b W_ab over the particles within the support (itself included, with h_a), S_b =
+   V_b / r_b the cross-section (tori) or volume (Cartesian) the evolved density gives particle b.
+   If those volumes tile the space, s_a = 1 (to the kernel's quadrature error); where the evolved
+   density is 25 % low the volumes are a third too large and s_a = 1.33, across a contact of
+   correct densities s stays 1 (unlike a summation density, which smears the jump). The density
+   of the particle's own volume is rho_a s_a. A particle whose neighbourhood is lopsided (a free
+   surface: |sum_b W_ab S_b (x_b - x_a)| > 0.1 s_a h_a) is marked as not interior; its sum misses
+   the outside. */
+typedef struct {
+  const CsphPart *ps;
+  PetscReal      *n, *m1; /* per sorted record: sum S W, and sum S W (x_b - x_a) */
+  CsphKernel      k;
+} OwnCtx;
+
+static void OwnPair(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab, void *vctx)
+{
+  OwnCtx         *c  = (OwnCtx *)vctx;
+  const PetscReal w  = CsphKernelW(&c->k, PetscSqrtReal(r2) / hab, hab);
+  const PetscReal wa = w * c->ps[j].V / c->ps[j].r, wb = w * c->ps[i].V / c->ps[i].r; /* S_b W for a, S_a W for b */
+  c->n[i] += wa;
+  c->n[j] += wb;
+  for (int d = 0; d < CSPH_DIM; d++) {
+    c->m1[i * CSPH_DIM + d] -= wa * dx[d];
+    c->m1[j * CSPH_DIM + d] += wb * dx[d];
+  }
+}
+
+PetscErrorCode CsphRHSOwnDensity(CsphRHS *r, const PetscReal *X, PetscReal *rho_own, PetscBool *interior)
+{
+  const PetscInt n = r->halo->nown;
+  PetscBool      ok;
+  OwnCtx         c;
+
+  PetscFunctionBegin;
+  PetscCall(Prepare(r, X, &ok));
+  if (!ok) {
+    for (PetscInt i = 0; i < n; i++) {
+      rho_own[i]  = PETSC_MAX_REAL;
+      interior[i] = PETSC_FALSE;
+    }
+    PetscFunctionReturn(0);
+  }
+  PetscCall(PetscCalloc2(r->rec.n, &c.n, (size_t)r->rec.n * CSPH_DIM, &c.m1));
+  c.ps = r->ps;
+  c.k  = r->ph->kernel;
+  CsphCellWalk(&r->cl, r->ps, r->rec.nown, OwnPair, &c);
+  for (PetscInt k = 0; k < r->rec.n; k++) {
+    const CsphPart *p = &r->ps[k];
+    if (p->src >= n) continue;
+    const PetscReal nk = c.n[k] + p->V / p->r * CsphKernelW(&c.k, 0.0, p->h);
+    rho_own[p->src]    = p->rho * nk;
+    interior[p->src] = (PetscBool)(PetscSqrtReal(CsphDot(&c.m1[k * CSPH_DIM], &c.m1[k * CSPH_DIM])) < 0.1 * nk * p->h);
+  }
+  PetscCall(PetscFree2(c.n, c.m1));
   PetscFunctionReturn(0);
 }
 
@@ -211,9 +325,12 @@ PetscErrorCode CsphRHSNeighbours(CsphRHS *r)
 {
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(r->ev.neigh, 0, 0, 0, 0));
+  PetscReal href;
+  PetscCall(SearchH(r, &href));
   PetscCall(CsphCellListBuild(&r->cl, r->rec.n, &r->rec.p[0].x[0], (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal)),
-                              r->ph->kernel.support * r->hmax, r->rec.key));
+                              r->ph->kernel.support * href, r->rec.key));
   for (PetscInt k = 0; k < r->rec.n; k++) r->ps[k] = r->rec.p[r->cl.order[k]];
+  PetscCall(CsphCellListLarge(&r->cl, r->rec.n, &r->ps[0].h, (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal)), href));
   PetscCall(PetscLogEventEnd(r->ev.neigh, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

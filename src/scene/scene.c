@@ -240,7 +240,8 @@ static void InitialState(const CsphBody *b, const CsphMaterials *mats, const Csp
   }
   s[L->eps] = -PetscLogReal(rho / b->rho);
   s[L->E]   = e + (L->energy == CSPH_ENERGY_INTERNAL ? 0.0 : CsphStateKinetic(L, s));
-  *mass     = rho * A * geom->measure(x);
+  if (L->eint >= 0) s[L->eint] = e;
+  *mass = rho * A * geom->measure(x);
 }
 
 PetscErrorCode CsphSceneGenerate(MPI_Comm comm, const CsphScene *sc, const CsphGeometry *geom,

@@ -18,10 +18,13 @@ typedef struct {
   CsphPairFactorFn     K;
   CsphRiemannFn        rs; /* NULL: the acoustic solver, inlined */
   CsphLimiterFn        lim;
-  PetscBool            shock; /* two-shock impedance (CsphShockImpedance) */
-  const CsphMaterials *mats;  /* per material: shock slope, lowest pressure; pair table */
-  const PetscInt      *msrc;  /* mirror ghost -> its source (indices >= nreal) */
-  PetscInt             nreal; /* owned + halo records; mirror ghosts follow */
+  PetscBool            shock;    /* two-shock impedance (CsphShockImpedance) */
+  const CsphMaterials *mats;     /* per material: shock slope, lowest pressure; pair table */
+  const PetscInt      *msrc;     /* mirror ghost -> its source (indices >= nreal) */
+  PetscInt             nreal;    /* owned + halo records; mirror ghosts follow */
+  PetscBool            split;    /* -csph_strain split */
+  PetscBool            exchange; /* -csph_axis_energy exchange: the scheme's own factor in the zone's energy terms */
+  const PetscReal     *rho0;     /* reference densities of the owned + halo records */
 } ForceCtx;
 
 static inline const CsphMaterialPair *MaterialPair(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b)
@@ -50,14 +53,27 @@ static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal
   return self ? CsphKernelGradSelfImage(ctx->kt, ctx->sigma, d, hab) : CsphKernelGrad(ctx->kt, ctx->sigma, d, hab);
 }
 
-/* K_a mixes the scheme's pair factor and the near-axis scheme with weight beta_a. */
+/* K_a mixes the scheme's pair factor and the near-axis scheme with weight beta_a: c_a, c_b of the
+   strain and momentum terms. The energy terms use e_a, e_b: the same (-csph_axis_energy blend,
+   the talk's switch), or the scheme's own symmetric factor K(r_a, r_b) for every pair touching the
+   zone (exchange), so that m_a e_a/rho_a = m_b e_b/rho_b and the pair's energy exchange cancels in
+   the total (docs/method-notes.md 4); the work the blended forces do differently goes into e.
+   Away from the zone (beta_a = beta_b = 0) the two coincide. */
 static inline void PairFactors(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscReal gw, PetscReal *ca,
-                               PetscReal *cb)
+                               PetscReal *cb, PetscReal *ea, PetscReal *eb)
 {
   const PetscReal Ka = (1.0 - a->beta) * ctx->K(a->r, b->r) + a->beta * 2.0 / b->r;
   const PetscReal Kb = (1.0 - b->beta) * ctx->K(b->r, a->r) + b->beta * 2.0 / a->r;
   *ca                = b->V * Ka * gw;
   *cb                = a->V * Kb * gw;
+  if (ctx->exchange && (a->beta > 0 || b->beta > 0)) {
+    const PetscReal K = ctx->K(a->r, b->r); /* symmetric: K(r_b, r_a) */
+    *ea               = b->V * K * gw;
+    *eb               = a->V * K * gw;
+  } else {
+    *ea = *ca;
+    *eb = *cb;
+  }
 }
 
 /* The contact solution (P*, U*) of the projected states l, r with densities rhol, rhor; the
@@ -71,6 +87,37 @@ static inline void Solve(const ForceCtx *ctx, const CsphPart *a, const CsphPart 
   *Ps = PetscMax(*Ps, MaterialPair(ctx, a, b)->pfloor);
 }
 
+/* -csph_strain split (docs/method-notes.md 7c): the strain of eq. 12/15 is
+     d eps_a/dt -= c_a (Ubar - U_a^R) + c'_a (U* - Ubar),
+   Ubar the mean of the two contact states (for linear fields the exact corrected divergence)
+   and U* - Ubar the Riemann part, which inside a shock is of order one. The talk hands that part
+   to a with weight c_a ~ V_b and to b with c_b ~ V_a, a volume-neutral exchange; but eps
+   integrates dV/V, and a particle that gives volume as the cold member of its pairs ahead of a
+   shock and takes it back as the hot member behind it keeps a net expansion (measured: a strong
+   shock 25 % short of its density jump at every resolution). With
+   c'_a = c_a (xi_a + xi_b) / (2 xi_b), xi = rho0/rho, V0_a c'_a = V0_b c'_b holds (V0 = m/(g rho0),
+   fixed per particle), so the exchange is neutral in the reference volumes and cancels along a
+   particle's path through a steady shock. Between equal states c' = c; momentum and energy are
+   untouched. These are the weights c'_a, c'_b. */
+static inline PetscReal RefRatio(const ForceCtx *ctx, const CsphPart *p)
+{
+  PetscInt i = p->src;
+  while (i >= ctx->nreal) i = ctx->msrc[i]; /* a mirror ghost (of a mirror, at corners) */
+  return ctx->rho0[i] / p->rho;
+}
+static inline void SplitWeights(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscReal ca, PetscReal cb,
+                                PetscReal *wa, PetscReal *wb)
+{
+  /* the ratio of the two compressions, bounded: a strong shock's own (4 in gamma = 5/3, 6 in 1.4,
+     16 across a cylindrical one) needs no more than 3 to keep the jump (measured: 3 gives Noh's
+     plateaus within 0.4 %, 2 leaves 5 % of the deficit), while an unbounded weight amplifies the
+     noise of a contact of very unequal compressions next to a shock without limit (Toro's test 3:
+     a 10:1 contact behind a Mach-170 shock, whose particles were blown to 1/200 of the density) */
+  const PetscReal r = PetscMin(PetscMax(RefRatio(ctx, a) / RefRatio(ctx, b), 1.0 / 3.0), 3.0);
+  *wa               = ca * 0.5 * (1.0 + r);
+  *wb               = cb * 0.5 * (1.0 + 1.0 / r);
+}
+
 /* First order (eqs. 12-14): particle values are the contact states. */
 static inline void PairFirstOrder(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab,
                                   void *vctx)
@@ -79,7 +126,7 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, const PetscReal dx[CSP
   const CsphPart  *a = &ctx->ps[i], *b = &ctx->ps[j];
   CsphAcc         *fa = &ctx->acc[i], *fb = &ctx->acc[j];
   const PetscReal  d = PetscSqrtReal(r2), gw = GradWPair(ctx, SelfImage(ctx, a, b), d, hab);
-  PetscReal        e[CSPH_DIM], Ps, Us, ca, cb;
+  PetscReal        e[CSPH_DIM], Ps, Us, ca, cb, ea, eb;
   CsphContactState l, r;
 
   for (int k = 0; k < CSPH_DIM; k++) e[k] = dx[k] / d;
@@ -90,14 +137,22 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, const PetscReal dx[CSP
   r.Z = b->Z;
   r.U = -CsphDot(b->u, e);
   Solve(ctx, a, b, a->rho, b->rho, &l, &r, &Ps, &Us);
-  PairFactors(ctx, a, b, gw, &ca, &cb);
+  PairFactors(ctx, a, b, gw, &ca, &cb, &ea, &eb);
   const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps;
-  fa->deps -= ca * (Us - l.U);
+  if (ctx->split) {
+    const PetscReal Um = 0.5 * (l.U + r.U);
+    PetscReal       wa, wb;
+    SplitWeights(ctx, a, b, ca, cb, &wa, &wb);
+    fa->deps -= ca * (Um - l.U) + wa * (Us - Um);
+    fb->deps += cb * (Um - r.U) + wb * (Us - Um);
+  } else {
+    fa->deps -= ca * (Us - l.U);
+    fb->deps += cb * (Us - r.U);
+  }
   for (int k = 0; k < CSPH_DIM; k++) fa->du[k] -= ta * e[k];
-  fa->dE += ta * Us;
-  fb->deps += cb * (Us - r.U);
+  fa->dE += ea / a->rho * Ps * Us;
   for (int k = 0; k < CSPH_DIM; k++) fb->du[k] += tb * e[k];
-  fb->dE -= tb * Us;
+  fb->dE -= eb / b->rho * Ps * Us;
 }
 
 /* Contact solution of the states ql, qr (rho, P, U) projected on n. */
@@ -167,7 +222,7 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
   CsphAcc        *fa = &ctx->acc[i], *fb = &ctx->acc[j];
   const PetscBool self = SelfImage(ctx, a, b);
   const PetscReal d = PetscSqrtReal(r2), gw = GradWPair(ctx, self, d, hab);
-  PetscReal       ql[CSPH_NQ], qr[CSPH_NQ], e[CSPH_DIM], n[CSPH_DIM], ca, cb, Ps, Us;
+  PetscReal       ql[CSPH_NQ], qr[CSPH_NQ], e[CSPH_DIM], n[CSPH_DIM], ca, cb, ea, eb, Ps, Us;
 
   for (int k = 0; k < CSPH_DIM; k++) {
     e[k]             = dx[k] / d;
@@ -196,13 +251,13 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
   }
   CsphContactState l, r;
   Contact(ctx, a, b, ql, qr, n, &l, &r, &Ps, &Us);
-  PairFactors(ctx, a, b, gw, &ca, &cb);
+  PairFactors(ctx, a, b, gw, &ca, &cb, &ea, &eb);
   /* momentum and energy (eqs. 16-17): exact pair exchange of P~* along n and P~* U~* */
   const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps;
   for (int k = 0; k < CSPH_DIM; k++) fa->du[k] += ta * n[k];
-  fa->dE += ta * Us;
+  fa->dE += ea / a->rho * Ps * Us;
   for (int k = 0; k < CSPH_DIM; k++) fb->du[k] -= tb * n[k];
-  fb->dE -= tb * Us;
+  fb->dE -= eb / b->rho * Ps * Us;
   if (kgc) {
     /* strain (eq. 15): each side projects with its own L^-1 */
     const PetscReal *La = ctx->gs[i].Li, *Lb = ctx->gs[j].Li;
@@ -213,10 +268,24 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
     CsphSymMult(Lb, e, nb);
     const PetscReal ula = CsphDot(&ql[CSPH_Q_U], na), ura = CsphDot(&qr[CSPH_Q_U], na);
     const PetscReal ulb = CsphDot(&qr[CSPH_Q_U], nb), urb = CsphDot(&ql[CSPH_Q_U], nb);
-    const PetscReal Ua = CsphContactVelocity(ula, Zl, l.P, ura, Zr, r.P),
-                    Ub = CsphContactVelocity(ulb, Zr, r.P, urb, Zl, l.P);
-    fa->deps -= ca * (Ua - CsphDot(a->u, na));
-    fb->deps -= cb * (Ub - CsphDot(b->u, nb));
+    if (ctx->split) {
+      const PetscReal Um = 0.5 * (l.U + r.U);
+      PetscReal       wa, wb;
+      SplitWeights(ctx, a, b, ca, cb, &wa, &wb);
+      fa->deps -= ca * (0.5 * (ula + ura) - CsphDot(a->u, na)) + wa * (Us - Um);
+      fb->deps -= cb * (0.5 * (ulb + urb) - CsphDot(b->u, nb)) - wb * (Us - Um);
+    } else {
+      const PetscReal Ua = CsphContactVelocity(ula, Zl, l.P, ura, Zr, r.P),
+                      Ub = CsphContactVelocity(ulb, Zr, r.P, urb, Zl, l.P);
+      fa->deps -= ca * (Ua - CsphDot(a->u, na));
+      fb->deps -= cb * (Ub - CsphDot(b->u, nb));
+    }
+  } else if (ctx->split) {
+    const PetscReal Um = 0.5 * (l.U + r.U);
+    PetscReal       wa, wb;
+    SplitWeights(ctx, a, b, ca, cb, &wa, &wb);
+    fa->deps -= ca * (Um - CsphDot(a->u, n)) + wa * (Us - Um);
+    fb->deps += cb * (Um - CsphDot(b->u, n)) + wb * (Us - Um);
   } else {
     fa->deps -= ca * (Us - CsphDot(a->u, n));
     fb->deps += cb * (Us - CsphDot(b->u, n));
@@ -245,18 +314,21 @@ PetscErrorCode CsphRHSPairs(CsphRHS *r)
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(r->ev.pairs, 0, 0, 0, 0));
   PetscCall(PetscArrayzero(r->acc, r->rec.n));
-  ctx.ps    = r->ps;
-  ctx.gs    = r->gs;
-  ctx.acc   = r->acc;
-  ctx.kt    = ph->kernel.type;
-  ctx.sigma = ph->kernel.sigma;
-  ctx.K     = ph->pair->K;
-  ctx.lim   = ph->limiter.f;
-  ctx.rs    = ph->riemann.acoustic ? NULL : ph->riemann.solve;
-  ctx.shock = ph->riemann.shock;
-  ctx.mats  = &ph->mats;
-  ctx.msrc  = r->rec.msrc;
-  ctx.nreal = r->rec.nown + r->rec.nhalo;
+  ctx.ps       = r->ps;
+  ctx.gs       = r->gs;
+  ctx.acc      = r->acc;
+  ctx.kt       = ph->kernel.type;
+  ctx.sigma    = ph->kernel.sigma;
+  ctx.K        = ph->pair->K;
+  ctx.lim      = ph->limiter.f;
+  ctx.rs       = ph->riemann.acoustic ? NULL : ph->riemann.solve;
+  ctx.shock    = ph->riemann.shock;
+  ctx.mats     = &ph->mats;
+  ctx.msrc     = r->rec.msrc;
+  ctx.nreal    = r->rec.nown + r->rec.nhalo;
+  ctx.split    = (PetscBool)(ph->strain == CSPH_STRAIN_SPLIT);
+  ctx.exchange = (PetscBool)(ph->scheme.conservative && ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE);
+  ctx.rho0     = r->k.rho0;
   if (ph->reconstruction == CSPH_RECON_MUSCL && ph->correction == CSPH_CORR_KGC)
     CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairMusclKgc, &ctx);
   else if (ph->reconstruction == CSPH_RECON_MUSCL) CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairMuscl, &ctx);

@@ -31,6 +31,29 @@ static PetscErrorCode Diagnostics(CsphSim *sim, PetscReal dt)
   PetscFunctionReturn(0);
 }
 
+/* A snapshot of the state rows (NULL: the swarm's), with the density of the particles' own volume */
+static PetscErrorCode Snapshot(CsphSim *sim, const PetscReal *rows, PetscReal t, PetscInt step)
+{
+  CsphDeriveCtx  dctx;
+  PetscInt       n;
+  PetscReal     *rho, *st = NULL;
+  PetscBool     *interior;
+  CsphOwnDensity own;
+
+  PetscFunctionBegin;
+  PetscCall(DMSwarmGetLocalSize(sim->P.sw, &n));
+  PetscCall(PetscMalloc2(n + 1, &rho, n + 1, &interior));
+  if (!rows) PetscCall(DMSwarmGetField(sim->P.sw, CsphFields[CSPH_FLD_STATE].name, NULL, NULL, (void **)&st));
+  PetscCall(CsphRHSOwnDensity(&sim->rhs, rows ? rows : st, rho, interior));
+  if (!rows) PetscCall(DMSwarmRestoreField(sim->P.sw, CsphFields[CSPH_FLD_STATE].name, NULL, NULL, (void **)&st));
+  own.rho      = rho;
+  own.interior = interior;
+  CsphSimDeriveCtx(sim, &dctx);
+  PetscCall(CsphOutputSnapshotRows(&sim->out, &sim->P, rows, &dctx, &own, t, step));
+  PetscCall(PetscFree2(rho, interior));
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode Finish(CsphSim *sim, const char *status, PetscReal t)
 {
   CsphIntegrator *ti = &sim->ti;
@@ -65,8 +88,7 @@ static PetscErrorCode Finish(CsphSim *sim, const char *status, PetscReal t)
 static PetscErrorCode Failure(CsphSim *sim, const CsphFailure *f, const PetscReal *rows, const CsphLoop *good,
                               PetscBool have_good)
 {
-  CsphDeriveCtx dctx;
-  char          where[256] = "", status[160];
+  char where[256] = "", status[160];
 
   PetscFunctionBegin;
   if (f->id >= 0)
@@ -83,8 +105,7 @@ static PetscErrorCode Failure(CsphSim *sim, const CsphFailure *f, const PetscRea
             have_good ? "last good state in " : "no checkpoint (the initial state is not admissible)",
             have_good ? sim->out.outdir : "", have_good ? "/checkpoint.h5" : "", (double)good->t);
   if (have_good) PetscCall(CsphCheckpointWrite(&sim->out, &sim->P, good));
-  CsphSimDeriveCtx(sim, &dctx);
-  PetscCall(CsphOutputSnapshotRows(&sim->out, &sim->P, rows, &dctx, f->t, good->step + 1));
+  PetscCall(Snapshot(sim, rows, f->t, good->step + 1));
   PetscCall(PetscSNPrintf(status, sizeof(status), "failed: %s", f->what));
   sim->ti.loop = *good;
   PetscCall(Finish(sim, status, good->t));
@@ -121,6 +142,9 @@ static PetscErrorCode Step(CsphSim *sim, Vec X, PetscInt n, PetscBool *ok, CsphF
     PetscCall(TSSolve(ti->ts, X));
     PetscCall(TSGetConvergedReason(ti->ts, &reason));
     if (!rhs->fail.set && reason >= 0) {
+      PetscCall(VecGetArray(X, &x));
+      CsphStateDualSync(&sim->P.layout, n, x);
+      PetscCall(VecRestoreArray(X, &x));
       PetscCall(TSGetTime(ti->ts, &L->t));
       PetscCall(TSGetStepNumber(ti->ts, &L->step));
       PetscCall(TSGetTimeStep(ti->ts, &L->dt_next));
@@ -172,13 +196,11 @@ static PetscErrorCode AfterStep(CsphSim *sim, PetscReal t0, PetscLogDouble *last
   CsphIntegrator *ti  = &sim->ti;
   CsphLoop       *L   = &ti->loop;
   const PetscReal eps = 1e-12 * ti->t_end;
-  CsphDeriveCtx   dctx;
 
   PetscFunctionBegin;
-  CsphSimDeriveCtx(sim, &dctx);
   PetscCall(Diagnostics(sim, L->t - t0));
   if (L->t >= L->t_out - eps || L->t >= ti->t_end - eps) {
-    PetscCall(CsphOutputSnapshot(&sim->out, &sim->P, &dctx, L->t, L->step));
+    PetscCall(Snapshot(sim, NULL, L->t, L->step));
     while (L->t_out <= L->t + eps) L->t_out += sim->out.output_dt; /* not clipped to t_end: a restart may go further */
   }
   if (sim->out.checkpoint_dt > 0 && L->t >= L->t_ck - eps) {
@@ -195,14 +217,12 @@ PetscErrorCode CsphSimRun(CsphSim *sim, PetscBool *failed)
 {
   CsphIntegrator *ti = &sim->ti;
   CsphLoop       *L  = &ti->loop;
-  CsphDeriveCtx   dctx;
   PetscLogDouble  last;
   const PetscReal eps = 1e-12 * ti->t_end;
   const PetscInt  bs  = sim->P.layout.bs;
 
   PetscFunctionBegin;
   *failed = PETSC_FALSE;
-  CsphSimDeriveCtx(sim, &dctx);
   PetscCall(CsphOutputPrepare(&sim->out, ti->restarted, L));
   PetscCall(PetscTime(&ti->wall0));
   last      = ti->wall0;
@@ -210,7 +230,7 @@ PetscErrorCode CsphSimRun(CsphSim *sim, PetscBool *failed)
   ti->t0    = L->t;
   PetscCall(PetscLogStagePush(sim->st_run));
   if (!ti->restarted) {
-    PetscCall(CsphOutputSnapshot(&sim->out, &sim->P, &dctx, L->t, L->step));
+    PetscCall(Snapshot(sim, NULL, L->t, L->step));
     PetscCall(Diagnostics(sim, 0.0));
   }
   while (L->t < ti->t_end - eps) {

@@ -93,6 +93,7 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   /* the state carries what the scene's materials need: a gas run has no stress slots */
   CsphMaterialsStateNeeds(&sim->ph.mats, &needs);
   PetscCall(CsphStateLayoutSetUp(&L, sim->ph.energy, &needs));
+  L.dual_eta    = sim->ph.dual_eta;
   sim->P.layout = L;
   PetscCall(CsphRHSCreate(sim->comm, &sim->ph, &sim->dom, &sim->P.layout, &sim->halo, &sim->rhs));
   PetscCall(CsphIntegratorSetFromOptions(sim->comm, &sim->rhs, &sim->ti));
