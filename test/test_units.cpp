@@ -1,5 +1,6 @@
 // Unit tests of the small pieces: limiters, the EOS round trip, the guarded symmetric inverse,
-// the self-image gradient law, the state layout and the field table.
+// the self-image gradient law, the state layout, the field table, the deviatoric stress kinematics.
+#include <csph/stress.h>
 #include <catch2/catch.hpp>
 #include "helpers.hpp"
 #include <cmath>
@@ -133,6 +134,69 @@ TEST_CASE("Mie-Grueneisen EOS: Hugoniot points, c^2 along an isentrope by finite
   CHECK(m.pmin[0] == -1e9);
   CHECK(m.shock_s[0] == Approx(1.52)); // the material's own Hugoniot slope for the two-shock impedance
   CsphMaterialsDestroy(&m);
+}
+
+TEST_CASE("deviatoric stress: Jaumann rotation of a rigidly spinning stressed body, rates, radial return",
+          "[units][stress]")
+{
+  // a rigid rotation U = (Om z, -Om r) (planar r-z, so no hoop rate): the body and its stress turn by
+  // R(t) = [[cos, sin], [-sin, cos]](Om t); the Jaumann rate must give S(t) = R S0 R^T (RK4, dt small)
+  const double Om = 3.0, G = 2.0, g[4] = {0, Om, -Om, 0}, T = M_PI / (3 * Om);
+  double       S[3] = {1.0, 0.4, -0.3}, S0[3] = {1.0, 0.4, -0.3};
+  const int    n  = 2000;
+  const double dt = T / n;
+  for (int k = 0; k < n; k++) {
+    double k1[3], k2[3], k3[3], k4[3], t[3];
+    CsphStressRate(G, S, g, 0.0, k1);
+    for (int c = 0; c < 3; c++) t[c] = S[c] + 0.5 * dt * k1[c];
+    CsphStressRate(G, t, g, 0.0, k2);
+    for (int c = 0; c < 3; c++) t[c] = S[c] + 0.5 * dt * k2[c];
+    CsphStressRate(G, t, g, 0.0, k3);
+    for (int c = 0; c < 3; c++) t[c] = S[c] + dt * k3[c];
+    CsphStressRate(G, t, g, 0.0, k4);
+    for (int c = 0; c < 3; c++) S[c] += dt / 6 * (k1[c] + 2 * k2[c] + 2 * k3[c] + k4[c]);
+  }
+  const double cs = std::cos(Om * T), sn = std::sin(Om * T);
+  const double R[2][2] = {{cs, sn}, {-sn, cs}}, M[2][2] = {{S0[0], S0[1]}, {S0[1], S0[2]}};
+  double       E[2][2] = {{0, 0}, {0, 0}};
+  for (int i = 0; i < 2; i++)
+    for (int j = 0; j < 2; j++)
+      for (int k = 0; k < 2; k++)
+        for (int l = 0; l < 2; l++) E[i][j] += R[i][k] * M[k][l] * R[j][l];
+  CHECK(S[CSPH_S_RR] == Approx(E[0][0]).margin(1e-12)); // RK4 error (Om dt)^4 ~ 1e-15
+  CHECK(S[CSPH_S_RZ] == Approx(E[0][1]).margin(1e-12));
+  CHECK(S[CSPH_S_ZZ] == Approx(E[1][1]).margin(1e-12));
+  CHECK(CsphVonMises(S) == Approx(CsphVonMises(S0)).epsilon(1e-12)); // a rotation does not load
+  // deviatoric: with hoop rate c the three diagonal rates sum to zero, each 2G (D_ii - tr/3)
+  const double a = 0.7, b = -0.2, c = 0.5, gd[4] = {a, 0, 0, b}, zero[3] = {0, 0, 0};
+  double       dS[3];
+  CsphStressRate(G, zero, gd, c, dS);
+  CHECK(dS[CSPH_S_RR] == Approx(2 * G * (a - (a + b + c) / 3)).epsilon(1e-15));
+  CHECK(dS[CSPH_S_ZZ] == Approx(2 * G * (b - (a + b + c) / 3)).epsilon(1e-15));
+  CHECK(-(dS[CSPH_S_RR] + dS[CSPH_S_ZZ]) == Approx(2 * G * (c - (a + b + c) / 3)).epsilon(1e-14));
+  CHECK(dS[CSPH_S_RZ] == 0.0);
+  // radial return: pure shear S_rz = tau yields at tau = Y/sqrt(3); above it, back on the surface,
+  // direction kept, plastic strain increment (sigma_eq - Y)/(3G); below it, untouched
+  const double Y = 0.33, tau = 0.3;
+  double       P[3] = {0, tau, 0};
+  const double dep  = CsphRadialReturn(G, Y, P);
+  CHECK(CsphVonMises(P) == Approx(Y).epsilon(1e-14));
+  CHECK(P[CSPH_S_RZ] == Approx(Y / std::sqrt(3.0)).epsilon(1e-14));
+  CHECK(dep == Approx((std::sqrt(3.0) * tau - Y) / (3 * G)).epsilon(1e-14));
+  double Q[3] = {0.1, -0.05, 0.02};
+  CHECK(CsphRadialReturn(G, Y, Q) == 0.0);
+  CHECK((Q[0] == 0.1 && Q[1] == -0.05 && Q[2] == 0.02));
+  // uniaxial strain (dU^r/dr = rate, plane strain) loads S_rr = (4/3) G eps until sigma_eq = Y; the
+  // plateau is the deviator at the Hugoniot elastic limit, S_rr = 2Y/3, S_zz = S_tt = -Y/3
+  double       U[3]  = {0, 0, 0};
+  const double gu[4] = {1.0, 0, 0, 0};
+  for (int k = 0; k < 1000; k++) {
+    CsphStressRate(G, U, gu, 0.0, dS);
+    for (int c2 = 0; c2 < 3; c2++) U[c2] += 1e-3 * dS[c2];
+    CsphRadialReturn(G, Y, U);
+  }
+  CHECK(U[CSPH_S_RR] == Approx(2 * Y / 3).epsilon(1e-14));
+  CHECK(U[CSPH_S_ZZ] == Approx(-Y / 3).epsilon(1e-14));
 }
 
 // L = R diag(l1, l2) R^T
