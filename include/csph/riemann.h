@@ -42,12 +42,18 @@ static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, 
                                       PetscReal sl, PetscReal sr)
 {
   const PetscReal Zl = l->Z, Zr = r->Z, al = rhol * sl, ar = rhor * sr;
-  /* from the mean velocity: F is piecewise quadratic in u, so Newton is exact in one step on a
-     linear (acoustic) piece; the acoustic guess itself is useless when both Z are near zero */
+  /* Newton from the acoustic U* (from the mean velocity when both Z are near zero, a cold gas,
+     where the acoustic guess is useless). Where both of its waves are rarefactions (w <= 0) it is
+     the root and the impedances stay acoustic: about half the pairs of a smooth flow end here. */
   PetscReal u = 0.5 * (l->U + r->U);
-  /* converged when the step is round-off of the velocity scale, which includes the velocity a
-     pressure difference drives ((P_l + P_r)/(Z_l + Z_r) ~ c): near rest (U ~ 0) a tolerance on
-     |U| alone is never met, and every pair took all 30 iterations (disk_in_gas 6 times slower) */
+  if (Zl + Zr > CSPH_Z_TINY) {
+    u = (l->U * Zl + r->U * Zr + l->P - r->P) / (Zl + Zr);
+    if (l->U - u <= 0 && u - r->U <= 0) return;
+  }
+  /* the velocity scale includes the velocity a pressure difference drives ((P_l + P_r)/(Z_l + Z_r)
+     ~ c): near rest a tolerance on |U| alone is never met (every pair of a gas at rest once took
+     all 30 iterations). F is quadratic on each side of its kinks, so after a step below 1e-8 of the
+     scale the next would be below 1e-16 of it: converged. */
   const PetscReal vs = PetscAbsReal(l->U) + PetscAbsReal(r->U) +
                        (PetscAbsReal(l->P) + PetscAbsReal(r->P)) / (Zl + Zr + al + ar + CSPH_Z_TINY);
   for (int it = 0; it < 30; it++) {
@@ -58,7 +64,7 @@ static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, 
     const PetscReal du = F / dF;
     if (PetscIsInfOrNanReal(u + du)) break;
     u += du;
-    if (PetscAbsReal(du) <= 1e-13 * (vs + PetscAbsReal(u)) + 1e-300) break;
+    if (PetscAbsReal(du) <= 1e-8 * (vs + PetscAbsReal(u)) + 1e-300) break;
   }
   l->Z = Zl + al * PetscMax(l->U - u, 0);
   r->Z = Zr + ar * PetscMax(u - r->U, 0);
