@@ -69,10 +69,10 @@ ckfile = os.path.join(ck, "checkpoint.h5")
 # (arguments, option the message must name, ranks, use the base case)
 rows = []
 BAD = {"zero": "0", "negative": "-1", "nan": "nan", "inf": "inf", "word": "abc", "bare": None}
-def numeric(opt, valid=()):
+def numeric(opt, valid=(), pre=()):
     for what, v in BAD.items():
         if what not in valid:
-            rows.append(([opt] + ([v] if v is not None else []), opt, 1, True))
+            rows.append((list(pre) + [opt] + ([v] if v is not None else []), opt, 1, True))
 
 for opt in ["-csph_eta", "-csph_h_max", "-csph_axis_zone", "-csph_axis_blend", "-csph_kgc_eig_min", "-csph_dx", "-csph_t_end",
             "-csph_cfl", "-csph_dt_min", "-csph_balance_threshold", "-csph_snapshots", "-csph_nbodies", "-csph_material_gas_gamma",
@@ -81,6 +81,12 @@ for opt in ["-csph_eta", "-csph_h_max", "-csph_axis_zone", "-csph_axis_blend", "
 for opt in ["-csph_shock_s", "-csph_progress", "-csph_output_dt", "-csph_checkpoint_dt"]:
     numeric(opt, valid=("zero",))
 numeric("-csph_body1_cut", valid=("zero",))  # cutting body 0 out of body 1 is valid
+numeric("-csph_dual_eta", valid=("zero",))  # 0: E - U^2/2 wherever it is not negative
+# the parameters of the condensed-matter EOS (a tension cut-off may be 0 or negative)
+for eos, keys in [("tait", ["rho0", "B", "n"]), ("miegruneisen", ["rho0", "c0", "s", "Gamma0"])]:
+    for k in keys:
+        numeric(f"-csph_material_gas_{k}", pre=("-csph_material_gas_eos", eos))
+    numeric("-csph_material_gas_pcut", valid=("zero", "negative"), pre=("-csph_material_gas_eos", eos))
 # lists: wrong length, a bad element, a bare flag
 for opt, n in [("-csph_domain", 4), ("-csph_body0_box", 4), ("-csph_body1_box", 4), ("-csph_body0_velocity", 2), ("-csph_body0_wave", 2)]:
     good = {"-csph_domain": ["0", "1", "0", "0.02"], "-csph_body0_box": ["0", "0.5", "0", "0.02"], "-csph_body1_box": ["0.5", "1", "0", "0.02"],
