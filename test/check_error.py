@@ -10,8 +10,8 @@ Measured at dx = 0.005, 0.0025, 0.00125 (docs/results.md, issue 11):
 The error does not fall below dx = 0.0025: a transverse instability of the compressed (and the
 stretched) particle lattice behind the shock and the rarefaction grows from round-off and mixes
 the contact (docs/method-notes.md 7d). Because that noise grows from round-off, the default
-variant's error moves with round-off-level changes of the code: over three such changes (the
-Newton tolerance and starting guess of the two-shock solver) it was 2.36e-3 to 2.49e-3 (planar)
+variant's error moves with round-off-level changes of the code: over four such changes (the
+Newton tolerance, starting guess and early exit of the two-shock solver) it was 2.36e-3 to 2.49e-3 (planar)
 and 1.87e-3 to 2.28e-3 (cylindrical). Its bound is the largest of those plus 15 %; the first-order
 scheme (whose noise stays below 1e-3) has the measured value plus 15 %. Each fails on a
 regression larger than the change between neighbouring resolutions.

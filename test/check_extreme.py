@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Reduced-size extreme cases in ctest (the full suite is scripts/stability_report): each case
 runs at twice the committed particle spacing with the defaults (and its case file's options), and
-must finish with positive density and internal energy, an L1(rho) and a shock-position error
-below bounds taken from the measured reduced-size figures (below) with 30 % margin, and total
-energy conserved to round-off.
+must finish with positive density and internal energy, an L1(rho) below the measured
+reduced-size figure (below) plus 30 %, a shock-position error below its measured figure plus 30 %
+or half a particle spacing, whichever is larger (why: at the check below), and total energy
+conserved to round-off.
 Usage: check_extreme.py BUILD_DIR CASE"""
 import json
 import os
