@@ -1,7 +1,7 @@
 find_package(Catch2 2 REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-add_executable(csph_tests test_main.cpp test_kernel.cpp test_riemann.cpp test_scheme.cpp test_gradient.cpp test_units.cpp test_neighbours.cpp)
+add_executable(csph_tests test_main.cpp test_kernel.cpp test_riemann.cpp test_scheme.cpp test_gradient.cpp test_units.cpp test_neighbours.cpp test_solid.cpp)
 target_link_libraries(csph_tests PRIVATE csph Catch2::Catch2 MPI::MPI_CXX)
 
 set(MPIRUN_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
@@ -10,8 +10,8 @@ set(SRC ${CMAKE_SOURCE_DIR})
 
 # unit and scheme tests, serial and on 2 ranks
 add_test(NAME unit COMMAND csph_tests)
-add_test(NAME unit_mpi2 COMMAND mpiexec -n 2 $<TARGET_FILE:csph_tests> "[uniform],[conservation],[gradient],[neighbours]")
-add_test(NAME unit_mpi3 COMMAND mpiexec -n 3 $<TARGET_FILE:csph_tests> "[uniform],[conservation],[gradient],[neighbours]")
+add_test(NAME unit_mpi2 COMMAND mpiexec -n 2 $<TARGET_FILE:csph_tests> "[uniform],[conservation],[gradient],[neighbours],[solid]")
+add_test(NAME unit_mpi3 COMMAND mpiexec -n 3 $<TARGET_FILE:csph_tests> "[uniform],[conservation],[gradient],[neighbours],[solid]")
 set_tests_properties(unit unit_mpi2 unit_mpi3 PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 
 # cases: run, then check the L1 error against the exact / reference solution
@@ -83,3 +83,28 @@ foreach(case noh_planar noh_cylindrical)
   add_test(NAME plateau_${case}_fine COMMAND ${PY} ${SRC}/test/check_plateau.py $<TARGET_FILE:csph_exe> ${SRC}/cases/${case}.opts
            ${CMAKE_BINARY_DIR}/test-output/plateau_${case}_fine 0.02 -csph_dx 0.0025)
 endforeach()
+
+# elastic waves (issue 12): a standing longitudinal and a shear mode in a periodic solid oscillate
+# at c_l and c_s within 1 % (the issue's bound; measured +0.01 % and -0.02 % at 100 particles per
+# wavelength, MUSCL + correction)
+add_test(NAME elastic_wave_speeds COMMAND ${PY} ${SRC}/test/check_wave.py $<TARGET_FILE:csph_exe>
+         ${SRC}/cases/elastic_wave.opts ${CMAKE_BINARY_DIR}/test-output/elastic_wave 0.01)
+
+# Verney collapse (issue 12): the Be shell's inner radius at rest against the analytic 4.0 cm at
+# dx = 1 and 0.5 mm. Measured +7.0 %, +3.5 %, +1.6 % at 1, 0.5, 0.25 mm (scripts/verney, first
+# order): the bound is 4.5 % at 0.5 mm and a fall of at least 1.5 times per halving; the harmonic
+# scheme's total energy within 1e-12 (measured 2e-15)
+add_test(NAME verney_radius COMMAND ${PY} ${SRC}/scripts/verney --exe $<TARGET_FILE:csph_exe> --dx 1e-3,5e-4
+         --schemes harmonic --check 0.045 --out ${CMAKE_BINARY_DIR}/test-output/verney)
+set_tests_properties(verney_radius PROPERTIES FIXTURES_SETUP verney)
+# ... and ParaView opens a solid's output with its stress fields
+add_test(NAME paraview_verney COMMAND pvpython ${SRC}/test/pv_check.py
+         ${CMAKE_BINARY_DIR}/test-output/verney/harmonic_1e-3/verney_cylindrical.xmf 51
+         stress,von_mises,plastic_strain,temperature)
+set_tests_properties(paraview_verney PROPERTIES FIXTURES_REQUIRED verney)
+
+# a plane longitudinal pulse through a steel | PMMA interface (issue 13): the transmitted and
+# reflected velocity integrals against the exact acoustic coefficients T = 2 Z1/(Z1 + Z2),
+# R = (Z1 - Z2)/(Z1 + Z2) within 2 % (the issue's bound; measured +0.02 % and 0.00 %)
+add_test(NAME interface_steel_pmma COMMAND ${PY} ${SRC}/test/check_interface.py $<TARGET_FILE:csph_exe>
+         ${SRC}/cases/interface_steel_pmma.opts ${CMAKE_BINARY_DIR}/test-output/interface 0.02)

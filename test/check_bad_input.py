@@ -87,10 +87,29 @@ for eos, keys in [("tait", ["rho0", "B", "n"]), ("miegruneisen", ["rho0", "c0", 
     for k in keys:
         numeric(f"-csph_material_gas_{k}", pre=("-csph_material_gas_eos", eos))
     numeric("-csph_material_gas_pcut", valid=("zero", "negative"), pre=("-csph_material_gas_eos", eos))
+# strength parameters (issue 12): each number of each model, a solid without its modulus, an
+# unknown model, a melting point below room temperature
+SOLID = {"elastic_plastic": ["-csph_material_gas_shear_modulus", "1", "-csph_material_gas_yield", "1"], "johnson_cook": []}
+for model, keys in [("elastic_plastic", ["shear_modulus", "yield"]),
+                    ("johnson_cook", ["shear_modulus", "jc_A", "jc_B", "jc_C", "jc_rate0", "jc_Troom", "jc_Tmelt", "cp"])]:
+    for k in keys:
+        numeric(f"-csph_material_gas_{k}", pre=["-csph_material_gas_strength", model] + SOLID[model])
+for k in ["jc_n", "jc_m"]:
+    numeric(f"-csph_material_gas_{k}", valid=("zero",), pre=("-csph_material_gas_strength", "johnson_cook"))
+rows += [
+    (["-csph_material_gas_strength", "elastic"], "-csph_material_gas_shear_modulus", 1, True),
+    (["-csph_material_gas_strength", "elastic_plastic", "-csph_material_gas_shear_modulus", "1"], "-csph_material_gas_yield", 1, True),
+    (["-csph_material_gas_strength", "rubber"], "-csph_material_gas_strength", 1, True),
+    (["-csph_material_gas_strength", "johnson_cook", "-csph_material_gas_jc_Tmelt", "200"], "-csph_material_gas_jc_Tmelt", 1, True),
+    (["-csph_body0_mode", "1e-6,1,2"], "-csph_body0_mode", 1, True),
+    (["-csph_body0_radial_velocity", "1,-1"], "-csph_body0_radial_velocity", 1, True),
+]
 # lists: wrong length, a bad element, a bare flag
-for opt, n in [("-csph_domain", 4), ("-csph_body0_box", 4), ("-csph_body1_box", 4), ("-csph_body0_velocity", 2), ("-csph_body0_wave", 2)]:
+for opt, n in [("-csph_domain", 4), ("-csph_body0_box", 4), ("-csph_body1_box", 4), ("-csph_body0_velocity", 2), ("-csph_body0_wave", 2),
+               ("-csph_body0_mode", 3), ("-csph_body0_radial_velocity", 2)]:
     good = {"-csph_domain": ["0", "1", "0", "0.02"], "-csph_body0_box": ["0", "0.5", "0", "0.02"], "-csph_body1_box": ["0.5", "1", "0", "0.02"],
-            "-csph_body0_velocity": ["0", "0"], "-csph_body0_wave": ["1e-6", "1"]}[opt]
+            "-csph_body0_velocity": ["0", "0"], "-csph_body0_wave": ["1e-6", "1"], "-csph_body0_mode": ["1e-6", "1", "0"],
+            "-csph_body0_radial_velocity": ["0", "0.5"]}[opt]
     for bad in ["nan", "inf", "abc"]:
         rows.append(([opt, ",".join([bad] + good[1:])], opt, 1, True))
     rows.append(([opt, ",".join(good + ["5"])], opt, 1, True))     # issue 9 #16: a fifth number

@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """Check that ParaView reads a csph XDMF time series.
 
-usage: pvpython test/pv_check.py FILE.xmf NSNAP
+usage: pvpython test/pv_check.py FILE.xmf NSNAP [EXTRA,ARRAYS]
 
 Opens FILE.xmf with the legacy XDMF reader (the one csph's layout targets),
 checks NSNAP increasing time steps, the expected point arrays on the last
-step, a non-empty point set and finite positive densities.  Prints
+step (and the EXTRA ones, for example a solid's stress fields), a non-empty
+point set and finite positive densities.  Prints
 'pv_check: OK ...' and exits 0, or prints the failure and exits 1.
 """
 import os
@@ -21,9 +22,12 @@ def fail(msg):
 
 
 def main():
-    if len(sys.argv) != 3:
-        fail("usage: pvpython pv_check.py FILE.xmf NSNAP")
+    global EXPECTED
+    if len(sys.argv) not in (3, 4):
+        fail("usage: pvpython pv_check.py FILE.xmf NSNAP [EXTRA,ARRAYS]")
     fname, nsnap = sys.argv[1], int(sys.argv[2])
+    if len(sys.argv) == 4:
+        EXPECTED = EXPECTED + sys.argv[3].split(",")
     if not os.path.isfile(fname):
         fail("no file %s" % fname)
     from paraview import servermanager

@@ -9,7 +9,15 @@
 extern "C" {
 #endif
 
-typedef enum { CSPH_BC_NONE = 0, CSPH_BC_WALL = 1, CSPH_BC_PERIODIC = 2, CSPH_BC_AXIS = 3 } CsphBCType;
+/* wall: a rigid free-slip wall (mirror ghosts); noslip: a rigid wall that also stops the tangential
+   motion (ghosts with the whole velocity reversed: the shear contact then has U_t* = 0) */
+typedef enum {
+  CSPH_BC_NONE     = 0,
+  CSPH_BC_WALL     = 1,
+  CSPH_BC_PERIODIC = 2,
+  CSPH_BC_AXIS     = 3,
+  CSPH_BC_NOSLIP   = 4
+} CsphBCType;
 PETSC_EXTERN const char *CsphBCNames[];
 
 typedef struct {
@@ -24,7 +32,8 @@ static inline PetscBool CsphDomainPeriodic(const CsphDomain *d, PetscInt dim)
 }
 static inline PetscBool CsphDomainMirror(const CsphDomain *d, PetscInt dim, PetscInt side)
 {
-  return (d->bc[dim][side] == CSPH_BC_WALL || d->bc[dim][side] == CSPH_BC_AXIS) ? PETSC_TRUE : PETSC_FALSE;
+  const CsphBCType b = d->bc[dim][side];
+  return (b == CSPH_BC_WALL || b == CSPH_BC_AXIS || b == CSPH_BC_NOSLIP) ? PETSC_TRUE : PETSC_FALSE;
 }
 
 /* -csph_domain and -csph_bc_*; the axis side comes from the geometry */
@@ -38,6 +47,7 @@ typedef struct {
   PetscInt64 *key;  /* (id, image code, mirror kind): orders cells the same way on every rank */
   PetscInt   *msrc; /* per mirror ghost: its source index */
   PetscInt   *mdim; /* per mirror ghost: the reflected coordinate */
+  PetscInt   *mbc;  /* per mirror ghost: the boundary it mirrors (CsphBCType) */
 } CsphRecords;
 
 PETSC_EXTERN PetscErrorCode CsphRecordsReserve(CsphRecords *r, PetscInt n);

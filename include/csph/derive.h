@@ -15,6 +15,9 @@ typedef struct {
   PetscInt   cap;
   PetscReal *rho, *e, *P, *c;
   PetscReal *derr;   /* rho / rho_own - 1 (snapshots: CsphRHSOwnDensity) */
+  PetscReal *G;      /* shear modulus (0 for a fluid), set only if the state carries stress */
+  PetscReal *vm;     /* von Mises stress (snapshots of solids) */
+  PetscReal *T;      /* temperature of the strength model (snapshots of solids; 0 without one) */
   CsphPart  *rec;    /* pair records (allocated with CsphViewReserve(..., PETSC_TRUE)) */
   PetscInt  *matidx; /* particles grouped by material */
   PetscInt   matstart[CSPH_MAX_MATERIALS + 1];
@@ -33,9 +36,13 @@ PETSC_EXTERN PetscErrorCode CsphViewReserve(CsphView *v, PetscInt n, PetscBool r
 PETSC_EXTERN PetscErrorCode CsphViewDestroy(CsphView *v);
 
 /* The steps */
-PETSC_EXTERN void      CsphDeriveDensityEnergy(const CsphStateLayout *L, PetscInt n, const PetscReal *st,
-                                               const PetscReal *rho0, PetscReal *rho, PetscReal *e);
-PETSC_EXTERN void      CsphDeriveEOS(const CsphMaterials *mats, PetscInt n, const PetscInt *mat, CsphView *v);
+PETSC_EXTERN void CsphDeriveDensityEnergy(const CsphStateLayout *L, PetscInt n, const PetscReal *st,
+                                          const PetscReal *rho0, PetscReal *rho, PetscReal *e);
+PETSC_EXTERN void CsphDeriveEOS(const CsphMaterials *mats, PetscInt n, const PetscInt *mat, CsphView *v);
+/* Solids: shear modulus G of each particle, and c raised to the longitudinal sound speed
+   c_l^2 = c^2 + 4G/(3 rho) (the impedance of the normal contact problem and the CFL speed) */
+PETSC_EXTERN void      CsphDeriveStrength(const CsphMaterials *mats, const CsphStateLayout *L, const PetscReal *st,
+                                          CsphView *v);
 PETSC_EXTERN void      CsphDeriveRecords(const CsphStateLayout *L, PetscInt n, const PetscReal *st, const CsphView *v,
                                          const PetscInt *mat, CsphPart *rec);
 PETSC_EXTERN void      CsphDeriveMeasures(const CsphGeometry *geom, PetscInt n, const PetscReal *mass, CsphPart *rec);

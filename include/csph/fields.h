@@ -21,7 +21,7 @@ typedef enum {
 /* Where a field's values live. */
 typedef enum {
   CSPH_AT_SWARM,  /* a DMSwarm field (stored, migrates with the particle) */
-  CSPH_AT_STATE,  /* a block of the state row (the `state` swarm field): where = block index */
+  CSPH_AT_STATE,  /* the state block of the field's name (absent blocks: the field is not written) */
   CSPH_AT_VIEW,   /* derived per snapshot, an array of CsphView: where = offsetof(CsphView, rho) */
   CSPH_AT_RECORD, /* derived per snapshot, a member of the pair record: where = offsetof(CsphPart, h) */
   CSPH_AT_RANK    /* the owning rank */
@@ -31,7 +31,8 @@ enum {
   CSPH_FIELD_F_STATE      = 1 << 0, /* the TS state vector */
   CSPH_FIELD_F_HALO       = 1 << 1, /* constant during a step: sent to the halo once per decomposition */
   CSPH_FIELD_F_CHECKPOINT = 1 << 2,
-  CSPH_FIELD_F_SNAPSHOT   = 1 << 3
+  CSPH_FIELD_F_SNAPSHOT   = 1 << 3,
+  CSPH_FIELD_F_SOLID      = 1 << 4 /* only in runs whose state carries stress */
 };
 
 /* Components: a number, or the state's block size / the dimension */

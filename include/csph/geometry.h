@@ -7,6 +7,10 @@
    h = eta sqrt(S), the side r = 0 is the axis (mirror ghosts), and the hoop sources
        conservative schemes: d eps/dt += U^r/r,  dU^r/dt += P/(rho r)
        parshikov2000:        d eps/dt += U^r/r,  dE/dt   -= P U^r/(rho r)
+   and for a solid (sigma = -P I + S, S_tt = -(S_rr + S_zz); docs/method-notes.md 11)
+       conservative schemes: dU^r/dt += (P - S_tt)/(rho r)
+       parshikov2000:        dU^r/dt += (S_rr - S_tt)/(rho r), dU^z/dt += S_rz/(rho r),
+                             dE/dt += (-P U^r + S_rr U^r + S_rz U^z)/(rho r)
    blended with the near-axis weight beta (CsphAxisWeight). Planar: V = m/rho, r = 1, every
    scheme has the pair factor 2, no sources. */
 #ifndef CSPH_GEOMETRY_H
@@ -24,6 +28,7 @@ typedef struct {
   const CsphScheme      *scheme; /* as configured (conservative or not) */
   const CsphStateLayout *layout;
   PetscBool              exchange; /* the energy of the near-axis zone is exchanged by the pairs: no energy source */
+  const PetscReal       *X;        /* the owned state rows (the stress of solids) */
 } CsphSourceCtx;
 
 struct CsphGeometry {

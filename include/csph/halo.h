@@ -45,10 +45,11 @@ typedef struct {
 typedef struct {
   PetscSF      sf; /* roots: owned particles; leaves: halo slots */
   PetscInt     nown, nleaf;
-  PetscReal   *shift;            /* nleaf x DIM periodic shift added on arrival */
-  PetscInt    *scode;            /* per leaf: CsphImageCode of the shift */
-  PetscReal    kreach[CSPH_DIM]; /* distance covered by the halo along each coordinate */
-  MPI_Datatype state_type, grad_type;
+  PetscReal   *shift;                    /* nleaf x DIM periodic shift added on arrival */
+  PetscInt    *scode;                    /* per leaf: CsphImageCode of the shift */
+  PetscReal    kreach[CSPH_DIM];         /* distance covered by the halo along each coordinate */
+  MPI_Datatype state_type, grad_type[2]; /* the gradient records: of the gas quantities, of the stress */
+  size_t       grad_bytes[2];
 } CsphHalo;
 
 /* Which periodic image (shift counts in -3..3 per coordinate) a copy is: part of the sort key

@@ -16,8 +16,9 @@ typedef struct {
   /* MUSCL across the pair: only within one material (the two sides of an interface belong to
      different equations of state; multi-material Godunov practice keeps such pairs first order) */
   PetscBool reconstruct;
-  /* floor of the contact pressure: the larger of the two materials' lowest pressures (a gas
-     cannot carry the tension of the acoustic P* in a strong rarefaction) */
+  /* floor of the contact pressure: the material's lowest pressure (a gas cannot carry the
+     tension of the acoustic P* in a strong rarefaction); between two materials 0, so bodies
+     that met by impact separate again instead of sticking */
   PetscReal pfloor;
 } CsphMaterialPair;
 
@@ -35,6 +36,12 @@ PETSC_EXTERN PetscErrorCode CsphMaterialsSetFromOptions(MPI_Comm comm, PetscReal
 PETSC_EXTERN PetscErrorCode CsphMaterialsDestroy(CsphMaterials *m);
 /* What the state must carry for these materials (stress slots only if some material has strength) */
 PETSC_EXTERN void CsphMaterialsStateNeeds(const CsphMaterials *m, CsphStateNeeds *needs);
+/* After each accepted step: the deviatoric stress of every plastic particle returned to its
+   yield surface (von Mises radial return, include/csph/stress.h), the equivalent plastic strain
+   incremented. The work is already in e (the stress power went there), so nothing else changes. */
+PETSC_EXTERN PetscErrorCode CsphMaterialsPlasticReturn(const CsphMaterials *m, const CsphStateLayout *L, PetscInt n,
+                                                       PetscReal *st, const PetscInt *mat, const PetscReal *rho0,
+                                                       PetscReal dt);
 /* index of a material by name, or a one-line error naming opt */
 PETSC_EXTERN PetscErrorCode CsphMaterialsFind(MPI_Comm comm, const CsphMaterials *m, const char *opt, const char *name,
                                               PetscInt *k);

@@ -27,6 +27,16 @@ typedef struct {
   PetscReal deps, du[CSPH_DIM], dE;
 } CsphAcc;
 
+/* Solids: the stress a pair sees and the shear impedance (a parallel array to the records, there
+   only if the state carries stress, so a gas run's records and loop stay as they are) */
+typedef struct {
+  PetscReal S[CSPH_NSYM]; /* deviatoric stress (dim.h storage) */
+  PetscReal Zs;           /* shear impedance rho c_s = sqrt(rho G), 0 for a fluid */
+} CsphSolidPart;
+/* ... and its accumulator: the velocity gradient G_ij = dU_i/dx_j (row major) from the contact velocities */
+typedef struct {
+  PetscReal gu[CSPH_DIM * CSPH_DIM];
+} CsphSolidAcc;
 /* Constant per-particle fields (the CSPH_FIELD_F_HALO fields of the table), owned then halo */
 typedef struct {
   PetscInt   cap;

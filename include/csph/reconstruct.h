@@ -32,6 +32,11 @@ typedef struct {
   PetscReal pad[CSPH_GRAD_PAD];
 } CsphGrad;
 
+/* Solids: corrected gradients of the deviatoric stress, g[c][j] = dS_c/dx_j (dim.h storage of c) */
+typedef struct {
+  PetscReal g[CSPH_NSYM][CSPH_DIM];
+} CsphStressGrad;
+
 /* Slope limiter: from the particle's own estimate d = grad q . (x_b - x_a) and the pair
    difference D = q_b - q_a, the limited increment over the full pair distance. */
 typedef PetscReal (*CsphLimiterFn)(PetscReal d, PetscReal D);
@@ -62,7 +67,10 @@ PETSC_EXTERN PetscErrorCode    CsphLimiterFromName(MPI_Comm comm, const char *na
 PETSC_EXTERN void CsphSymInverseClamped(const PetscReal L[CSPH_NSYM], PetscReal emin, PetscReal Li[CSPH_NSYM]);
 /* Mirror image of a gradient record across coordinate k: L^-1 -> R L^-1 R, scalar gradients
    -> R g, velocity gradients -> R G R (R = diag with -1 at k). */
-PETSC_EXTERN void CsphGradReflect(CsphGrad *g, PetscInt k);
+PETSC_EXTERN void CsphGradReflect(CsphGrad *g, PetscInt k, PetscBool noslip);
+/* ... and of a stress gradient: component c of S flips with its parity, its derivative along k flips too.
+   noslip: the ghost's velocity is -U(R x) and its stress S(R x) (no parity): G -> -G R, dS -> dS R */
+PETSC_EXTERN void CsphStressGradReflect(CsphStressGrad *g, PetscInt k, PetscBool noslip);
 
 #ifdef __cplusplus
 }

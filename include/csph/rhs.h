@@ -31,16 +31,19 @@ typedef struct {
   CsphHalo              *halo;
   CsphRHSEvents          ev;
   /* arrays of one evaluation: owned [0, nown), halo, then mirror ghosts (records only) */
-  PetscInt      cap;
-  PetscReal    *st;      /* (nown + nhalo) x bs state rows */
-  CsphConstants k;       /* constants of owned + halo, set by CsphHaloBuild */
-  CsphView      view;    /* derived quantities of owned + halo */
-  CsphRecords   rec;     /* pair records in creation order */
-  CsphPart     *ps;      /* ... cell-sorted */
-  CsphAcc      *acc;     /* accumulators in sorted order */
-  CsphGrad     *gu, *gs; /* gradient-pass results, unsorted and cell-sorted */
-  CsphCellList  cl;
-  PetscReal     hmax; /* largest h of the evaluation, over all ranks */
+  PetscInt        cap;
+  PetscReal      *st;        /* (nown + nhalo) x bs state rows */
+  CsphConstants   k;         /* constants of owned + halo, set by CsphHaloBuild */
+  CsphView        view;      /* derived quantities of owned + halo */
+  CsphRecords     rec;       /* pair records in creation order */
+  CsphPart       *ps;        /* ... cell-sorted */
+  CsphAcc        *acc;       /* accumulators in sorted order */
+  CsphGrad       *gu, *gs;   /* gradient-pass results, unsorted and cell-sorted */
+  CsphSolidPart  *su, *ss;   /* solids only: per record (creation order, then cell-sorted) */
+  CsphSolidAcc   *sacc;      /* ... accumulators in sorted order */
+  CsphStressGrad *sgu, *sgs; /* ... stress gradients (MUSCL), unsorted and cell-sorted */
+  CsphCellList    cl;
+  PetscReal       hmax; /* largest h of the evaluation, over all ranks */
   /* step context set by the time loop: the state at the start of the step (for the halo-reach
      check) and the time of the stage */
   const PetscReal *x0;

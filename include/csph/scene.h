@@ -27,6 +27,9 @@ typedef struct {
   PetscReal vel[CSPH_DIM];
   PetscReal dx;                         /* particle spacing of this body */
   PetscReal wave[2];                    /* plane acoustic wave along x: relative amplitude, wavelength (0: none) */
+  PetscReal radial[2];                  /* radial velocity U_r += v R / r: v, R (0: none) */
+  PetscReal pulse[4];                   /* velocity pulse along x: amplitude, centre, width, component */
+  PetscReal mode[3];                    /* standing velocity mode along x: amplitude, wavelength, component */
   PetscInt  ncut, cut[CSPH_MAX_BODIES]; /* earlier bodies cut out of this one (a gas around a disk) */
 } CsphBody;
 

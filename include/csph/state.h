@@ -81,6 +81,23 @@ typedef struct {
 PETSC_EXTERN PetscErrorCode CsphStateTolerances(const CsphStateLayout *L, const CsphScales *s, PetscReal atol,
                                                 PetscReal rtol, Vec vatol, Vec vrtol);
 
+/* The block of a CSPH_AT_STATE field (the block of its name), -1 if this run has none */
+static inline PetscInt CsphStateBlockOf(const CsphStateLayout *L, const CsphField *f)
+{
+  for (PetscInt b = 0; b < L->nblock; b++) {
+    const char *p = L->block[b].name, *q = f->name;
+    while (*p && *p == *q) p++, q++;
+    if (*p == *q) return b;
+  }
+  return -1;
+}
+/* Whether a field is written in a run with this layout */
+static inline PetscBool CsphFieldPresent(const CsphStateLayout *L, const CsphField *f)
+{
+  if ((f->flags & CSPH_FIELD_F_SOLID) && L->nstress <= 0) return PETSC_FALSE;
+  return (PetscBool)(f->source != CSPH_AT_STATE || CsphStateBlockOf(L, f) >= 0);
+}
+
 /* Kinetic energy |U|^2/2 of a state row (coordinate order, as the pair loop sums) */
 static inline PetscReal CsphStateKinetic(const CsphStateLayout *L, const PetscReal *s)
 {

@@ -19,13 +19,13 @@ enum { CSPH_S_RR = 0, CSPH_S_RZ = 1, CSPH_S_ZZ = 2, CSPH_NSTRESS_RZ = 3 };
    W_ij = (dU_i/dx_j - dU_j/dx_i)/2, whose only component in r-z is w = W_rz; written out,
    dS_rr = 2G (D_rr - tr/3) + 2 w S_rz, dS_zz = 2G (D_zz - tr/3) - 2 w S_rz,
    dS_rz = 2G D_rz + w (S_zz - S_rr); the hoop rate is 2G (hoop - tr/3), minus the sum of the two. */
-static inline void CsphStressRate(PetscReal G, const PetscReal S[CSPH_NSTRESS_RZ], const PetscReal g[4],
-                                  PetscReal hoop, PetscReal dS[CSPH_NSTRESS_RZ])
+static inline void CsphStressRate(PetscReal G, const PetscReal S[CSPH_NSTRESS_RZ], const PetscReal g[4], PetscReal hoop,
+                                  PetscReal dS[CSPH_NSTRESS_RZ])
 {
   const PetscReal tr3 = (g[0] + g[3] + hoop) / 3.0, Drz = 0.5 * (g[1] + g[2]), w = 0.5 * (g[1] - g[2]);
-  dS[CSPH_S_RR]       = 2.0 * G * (g[0] - tr3) + 2.0 * w * S[CSPH_S_RZ];
-  dS[CSPH_S_ZZ]       = 2.0 * G * (g[3] - tr3) - 2.0 * w * S[CSPH_S_RZ];
-  dS[CSPH_S_RZ]       = 2.0 * G * Drz + w * (S[CSPH_S_ZZ] - S[CSPH_S_RR]);
+  dS[CSPH_S_RR] = 2.0 * G * (g[0] - tr3) + 2.0 * w * S[CSPH_S_RZ];
+  dS[CSPH_S_ZZ] = 2.0 * G * (g[3] - tr3) - 2.0 * w * S[CSPH_S_RZ];
+  dS[CSPH_S_RZ] = 2.0 * G * Drz + w * (S[CSPH_S_ZZ] - S[CSPH_S_RR]);
 }
 
 /* von Mises equivalent stress sqrt(3 J2), J2 = (S_rr^2 + S_zz^2 + S_tt^2)/2 + S_rz^2 */

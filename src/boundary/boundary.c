@@ -2,7 +2,7 @@
 #include <csph/boundary.h>
 #include <csph/options.h>
 
-const char *CsphBCNames[] = {"none", "wall", "periodic", "axis", NULL};
+const char *CsphBCNames[] = {"none", "wall", "periodic", "axis", "noslip", NULL};
 
 PetscErrorCode CsphDomainSetFromOptions(MPI_Comm comm, const CsphGeometry *geom, CsphDomain *d)
 {
@@ -67,6 +67,7 @@ PetscErrorCode CsphRecordsReserve(CsphRecords *r, PetscInt n)
   GROW(r->key, r->cap, cap);
   GROW(r->msrc, r->cap, cap);
   GROW(r->mdim, r->cap, cap);
+  GROW(r->mbc, r->cap, cap);
   r->cap = cap;
   PetscFunctionReturn(0);
 }
@@ -78,6 +79,7 @@ PetscErrorCode CsphRecordsDestroy(CsphRecords *r)
   PetscCall(PetscFree(r->key));
   PetscCall(PetscFree(r->msrc));
   PetscCall(PetscFree(r->mdim));
+  PetscCall(PetscFree(r->mbc));
   r->cap = r->n = 0;
   PetscFunctionReturn(0);
 }
@@ -101,12 +103,15 @@ PetscErrorCode CsphAddMirrors(const CsphDomain *d, const CsphGeometry *geom, con
         CsphPart *g = &r->p[m];
         *g          = r->p[i];
         g->x[k]     = 2.0 * wpos - g->x[k];
-        CsphParityReflect(pu, k, g->u);
+        if (d->bc[k][s] == CSPH_BC_NOSLIP)
+          for (int q = 0; q < CSPH_DIM; q++) g->u[q] = -g->u[q];
+        else CsphParityReflect(pu, k, g->u);
         g->src = m;
         geom->mirror(k, g);
         r->key[m]  = r->key[i] + (1 << k);
         r->msrc[m] = i;
         r->mdim[m] = k;
+        r->mbc[m]  = d->bc[k][s];
         m++;
       }
       n = m;

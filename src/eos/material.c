@@ -101,7 +101,8 @@ PetscErrorCode CsphMaterialsSetFromOptions(MPI_Comm comm, PetscReal shock_s, Csp
     for (PetscInt b = 0; b < nm; b++) {
       CsphMaterialPair *p = &ms->pair[a * CSPH_MAX_MATERIALS + b];
       p->reconstruct      = (PetscBool)(a == b);
-      p->pfloor           = PetscMax(ms->pmin[a], ms->pmin[b]);
+      /* across two materials 0: bodies that met by impact separate under tension (issue 13) */
+      p->pfloor = a == b ? ms->pmin[a] : PetscMax(0.0, PetscMax(ms->pmin[a], ms->pmin[b]));
     }
   PetscFunctionReturn(0);
 }

@@ -1,6 +1,7 @@
 /* Axisymmetric (r-z) geometry: particles are tori of mass m at radius r (docs/method.md sec. 2),
    every 1/r and hoop term of the talk's scheme is here (eqs. 12-14; docs/method-notes.md 2-4). */
 #include <csph/geometry.h>
+#include <csph/stress.h>
 
 static PetscReal Radius(const PetscReal x[CSPH_DIM])
 {
@@ -27,7 +28,11 @@ static void AxisWeight(const CsphScheme *s, PetscReal zone, PetscReal blend, Pet
   for (PetscInt i = 0; i < n; i++) p[i].beta = s->conservative ? CsphAxisWeight(p[i].r, p[i].h, zone, blend) : 0.0;
 }
 
-/* Hoop terms of eqs. 12-14, blended with beta near the axis (docs/method-notes.md 4). */
+/* Hoop terms of eqs. 12-14, blended with beta near the axis (docs/method-notes.md 4), with the
+   stress of a solid (docs/method-notes.md 11): the conservative pair sums approximate
+   (1/(rho r)) div(r sigma), which leaves -sigma_tt/(rho r) e^r; the f = 1 sums the plain r-z
+   divergence of sigma, which leaves (sigma_rr - sigma_tt)/(rho r) e^r + sigma_rz/(rho r) e^z and,
+   for the energy, (sigma.U)_r/(rho r). */
 static void Sources(const CsphSourceCtx *ctx, PetscInt n, const CsphPart *pu, PetscReal *F)
 {
   const CsphStateLayout *L = ctx->layout;
@@ -40,6 +45,14 @@ static void Sources(const CsphSourceCtx *ctx, PetscInt n, const CsphPart *pu, Pe
        energy equation is eq. 14 with condition 2: no source */
     const PetscReal wE = ctx->scheme->conservative && ctx->exchange ? 0.0 : w0;
     f[L->eps] += ur * ir;
+    if (L->nstress > 0) {
+      const PetscReal *S = &ctx->X[p->src * L->bs + L->stress], Stt = -(S[CSPH_S_RR] + S[CSPH_S_ZZ]);
+      const PetscReal  irho = ir / p->rho;
+      f[L->u] += ((1.0 - w0) * (p->P - Stt) + w0 * (S[CSPH_S_RR] - Stt)) * irho;
+      f[L->u + 1] += w0 * S[CSPH_S_RZ] * irho;
+      f[L->E] += wE * ((S[CSPH_S_RR] - p->P) * ur + S[CSPH_S_RZ] * p->u[1]) * irho;
+      continue;
+    }
     f[L->u] += (1.0 - w0) * p->P / p->rho * ir;
     f[L->E] -= wE * p->P * ur / p->rho * ir;
   }

@@ -115,7 +115,7 @@ static PetscReal FieldValue(const CsphField *fd, const CsphStateLayout *L, void 
     return fd->type == PETSC_INT ? (PetscReal)((const PetscInt *)sw[f])[i * nc + c]
                                  : ((const PetscReal *)sw[f])[i * nc + c];
   }
-  case CSPH_AT_STATE: return rows[i * L->bs + L->block[fd->where].offset + c];
+  case CSPH_AT_STATE: return rows[i * L->bs + L->block[CsphStateBlockOf(L, fd)].offset + c];
   case CSPH_AT_VIEW: return (*(PetscReal *const *)((const char *)v + fd->where))[i];
   case CSPH_AT_RECORD: return *(const PetscReal *)((const char *)&v->rec[i] + fd->where);
   default: return (PetscReal)rank;
@@ -143,7 +143,7 @@ PetscErrorCode CsphH5WriteFields(hid_t file, unsigned flag, const CsphStateLayou
   for (PetscInt f = 0; f < CsphNFields; f++) {
     const CsphField *fd = &CsphFields[f];
     const PetscInt   nc = CsphFieldComponents(fd, L->bs);
-    if (!(fd->flags & flag)) continue;
+    if (!(fd->flags & flag) || !CsphFieldPresent(L, fd)) continue;
     for (PetscInt q = 0; q < n; q++)
       for (PetscInt c = 0; c < nc; c++) {
         const PetscReal val = FieldValue(fd, L, sw, rows, v, rank, perm[q], c);

@@ -2,6 +2,7 @@
 #include <csph/output.h>
 #include <csph/options.h>
 #include "h5rows.h"
+#include <csph/stress.h>
 #include <dirent.h>
 #include <errno.h>
 #include <string.h>
@@ -184,7 +185,7 @@ PetscErrorCode CsphOutputPrepare(CsphOutput *o, PetscBool restarted, const CsphL
 }
 
 /* The XDMF time series: every snapshot field of the table, position as the geometry. */
-static PetscErrorCode WriteXDMF(CsphOutput *o, PetscInt N, PetscInt bs)
+static PetscErrorCode WriteXDMF(CsphOutput *o, PetscInt N, const CsphStateLayout *L)
 {
   char               path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 48];
   FILE              *f;
@@ -208,8 +209,8 @@ static PetscErrorCode WriteXDMF(CsphOutput *o, PetscInt N, PetscInt bs)
             CSPH_DIM == 2 ? "XY" : "XYZ", (int)N, CSPH_DIM, (int)s);
     for (PetscInt k = 0; k < CsphNFields; k++) {
       const CsphField *fd = &CsphFields[k];
-      const PetscInt   nc = CsphFieldComponents(fd, bs);
-      if (!(fd->flags & CSPH_FIELD_F_SNAPSHOT) || !strcmp(fd->name, "position")) continue;
+      const PetscInt   nc = CsphFieldComponents(fd, L->bs);
+      if (!(fd->flags & CSPH_FIELD_F_SNAPSHOT) || !CsphFieldPresent(L, fd) || !strcmp(fd->name, "position")) continue;
       fprintf(f, "    <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Node\">\n", fd->name,
               nc == 1 ? "Scalar" : "Vector");
       if (nc == 1)
@@ -262,6 +263,15 @@ PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const Pet
       o->derr_time  = t;
     }
   }
+#if CSPH_DIM == 2
+  for (PetscInt i = 0; i < n && L->nstress > 0; i++) {
+    const CsphStrength     *s = &dctx->mats->strength[k.mat[i]];
+    const PetscReal        *x = &rows[i * L->bs];
+    const CsphStrengthState q = {o->view.rho[i], o->view.e[i], L->plastic >= 0 ? x[L->plastic] : 0.0, 0.0};
+    o->view.vm[i]             = CsphVonMises(&x[L->stress]);
+    o->view.T[i]              = s->ops.temperature ? s->ops.temperature(s, &q) : 0.0;
+  }
+#endif
   PetscCall(CsphSortIds(n, k.id, &perm, &sid));
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/snap_%04" PetscInt_FMT ".h5", o->outdir, o->snap));
   PetscCall(CsphH5Create(o->comm, path, &file));
@@ -280,7 +290,7 @@ PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const Pet
     o->snap_times = nt;
   }
   o->snap_times[o->snap++] = t;
-  PetscCall(WriteXDMF(o, P->nglobal, L->bs));
+  PetscCall(WriteXDMF(o, P->nglobal, L));
   PetscCall(PetscLogEventEnd(o->ev, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

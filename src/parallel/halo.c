@@ -20,8 +20,8 @@ PetscErrorCode CsphHaloCreate(CsphHalo *h)
 {
   PetscFunctionBegin;
   PetscCall(PetscMemzero(h, sizeof(*h)));
-  h->state_type = MPI_DATATYPE_NULL;
-  h->grad_type  = MPI_DATATYPE_NULL;
+  h->state_type   = MPI_DATATYPE_NULL;
+  h->grad_type[0] = h->grad_type[1] = MPI_DATATYPE_NULL;
   PetscFunctionReturn(0);
 }
 
@@ -186,12 +186,17 @@ PetscErrorCode CsphHaloState(CsphHalo *h, const CsphStateLayout *L, const PetscR
 PetscErrorCode CsphHaloGrad(CsphHalo *h, void *grad, size_t bytes)
 {
   PetscFunctionBegin;
-  if (h->grad_type == MPI_DATATYPE_NULL) {
-    PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)(bytes / sizeof(PetscReal)), MPIU_REAL, &h->grad_type));
-    PetscCallMPI(MPI_Type_commit(&h->grad_type));
+  int t = 0; /* one committed type per record size */
+  while (t < 1 && h->grad_type[t] != MPI_DATATYPE_NULL && h->grad_bytes[t] != bytes) t++;
+  PetscCheck(h->grad_type[t] == MPI_DATATYPE_NULL || h->grad_bytes[t] == bytes, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+             "more than two gradient record sizes");
+  if (h->grad_type[t] == MPI_DATATYPE_NULL) {
+    PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)(bytes / sizeof(PetscReal)), MPIU_REAL, &h->grad_type[t]));
+    PetscCallMPI(MPI_Type_commit(&h->grad_type[t]));
+    h->grad_bytes[t] = bytes;
   }
-  PetscCall(PetscSFBcastBegin(h->sf, h->grad_type, grad, (char *)grad + bytes * (size_t)h->nown, MPI_REPLACE));
-  PetscCall(PetscSFBcastEnd(h->sf, h->grad_type, grad, (char *)grad + bytes * (size_t)h->nown, MPI_REPLACE));
+  PetscCall(PetscSFBcastBegin(h->sf, h->grad_type[t], grad, (char *)grad + bytes * (size_t)h->nown, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(h->sf, h->grad_type[t], grad, (char *)grad + bytes * (size_t)h->nown, MPI_REPLACE));
   PetscFunctionReturn(0);
 }
 
@@ -202,6 +207,7 @@ PetscErrorCode CsphHaloDestroy(CsphHalo *h)
   PetscCall(PetscFree(h->shift));
   PetscCall(PetscFree(h->scode));
   if (h->state_type != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&h->state_type));
-  if (h->grad_type != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&h->grad_type));
+  for (int t = 0; t < 2; t++)
+    if (h->grad_type[t] != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&h->grad_type[t]));
   PetscFunctionReturn(0);
 }

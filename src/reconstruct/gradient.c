@@ -5,14 +5,16 @@
 #include "../neighbours/walk.h"
 
 typedef struct {
-  const CsphPart *ps;
-  CsphGrad       *g; /* raw sums: Li holds L, g the uncorrected sums */
-  CsphKernelType  kt;
-  PetscReal       sigma;
+  const CsphPart      *ps;
+  const CsphSolidPart *ss; /* solids: the stress of each record */
+  CsphStressGrad      *sg; /* ... its uncorrected gradient sums */
+  CsphGrad            *g;  /* raw sums: Li holds L, g the uncorrected sums */
+  CsphKernelType       kt;
+  PetscReal            sigma;
 } GradCtx;
 
-static inline void PairGrad(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab,
-                            void *vctx)
+static inline void PairGradAny(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab,
+                               void *vctx, PetscBool solid)
 {
   GradCtx        *ctx = (GradCtx *)vctx;
   const CsphPart *a = &ctx->ps[i], *b = &ctx->ps[j];
@@ -38,11 +40,29 @@ static inline void PairGrad(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM]
       ga->g[k][m] += Sb * dq[k] * g[m];
       gb->g[k][m] += Sa * dq[k] * g[m];
     }
+  if (solid)
+    for (int c = 0; c < CSPH_NSYM; c++) {
+      const PetscReal dS = ctx->ss[j].S[c] - ctx->ss[i].S[c];
+      for (int m = 0; m < CSPH_DIM; m++) {
+        ctx->sg[i].g[c][m] += Sb * dS * g[m];
+        ctx->sg[j].g[c][m] += Sa * dS * g[m];
+      }
+    }
+}
+static inline void PairGrad(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab, void *c)
+{
+  PairGradAny(i, j, dx, r2, hab, c, PETSC_FALSE);
+}
+static inline void PairGradSolid(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab,
+                                 void *c)
+{
+  PairGradAny(i, j, dx, r2, hab, c, PETSC_TRUE);
 }
 
 PetscErrorCode CsphRHSGradients(CsphRHS *r)
 {
-  const CsphRecords *rec = &r->rec;
+  const CsphRecords *rec   = &r->rec;
+  const PetscBool    solid = (PetscBool)(r->L->nstress > 0 && r->ph->reconstruction == CSPH_RECON_MUSCL);
   GradCtx            ctx;
 
   PetscFunctionBegin;
@@ -52,7 +72,12 @@ PetscErrorCode CsphRHSGradients(CsphRHS *r)
   ctx.g     = r->gs;
   ctx.kt    = r->ph->kernel.type;
   ctx.sigma = r->ph->kernel.sigma;
-  CsphCellWalk(&r->cl, r->ps, rec->nown, PairGrad, &ctx);
+  ctx.ss    = r->ss;
+  ctx.sg    = r->sgs;
+  if (solid) {
+    PetscCall(PetscArrayzero(r->sgs, rec->n));
+    CsphCellWalk(&r->cl, r->ps, rec->nown, PairGradSolid, &ctx);
+  } else CsphCellWalk(&r->cl, r->ps, rec->nown, PairGrad, &ctx);
   /* owned: invert L (guarded), correct the gradients, store by particle index */
   for (PetscInt k = 0; k < rec->n; k++) {
     const PetscInt i = r->ps[k].src;
@@ -61,16 +86,25 @@ PetscErrorCode CsphRHSGradients(CsphRHS *r)
     CsphGrad       *out = &r->gu[i];
     CsphSymInverseClamped(raw->Li, r->ph->kgc_eig_min, out->Li);
     for (int q = 0; q < CSPH_NQ; q++) CsphSymMult(out->Li, raw->g[q], out->g[q]);
+    if (solid)
+      for (int c = 0; c < CSPH_NSYM; c++) CsphSymMult(out->Li, r->sgs[k].g[c], r->sgu[i].g[c]);
   }
   /* halo, then mirrors (in creation order, so a corner ghost follows its source) */
   PetscCall(PetscLogEventBegin(r->ev.halo, 0, 0, 0, 0));
   PetscCall(CsphHaloGrad(r->halo, r->gu, sizeof(CsphGrad)));
+  if (solid) PetscCall(CsphHaloGrad(r->halo, r->sgu, sizeof(CsphStressGrad)));
   PetscCall(PetscLogEventEnd(r->ev.halo, 0, 0, 0, 0));
   for (PetscInt m = rec->nown + rec->nhalo; m < rec->n; m++) {
-    r->gu[m] = r->gu[rec->msrc[m]];
-    CsphGradReflect(&r->gu[m], rec->mdim[m]);
+    r->gu[m]               = r->gu[rec->msrc[m]];
+    const PetscBool noslip = (PetscBool)(rec->mbc[m] == CSPH_BC_NOSLIP);
+    CsphGradReflect(&r->gu[m], rec->mdim[m], noslip);
+    if (solid) {
+      r->sgu[m] = r->sgu[rec->msrc[m]];
+      CsphStressGradReflect(&r->sgu[m], rec->mdim[m], noslip);
+    }
   }
   for (PetscInt k = 0; k < rec->n; k++) r->gs[k] = r->gu[r->cl.order[k]];
+  for (PetscInt k = 0; k < rec->n && solid; k++) r->sgs[k] = r->sgu[r->cl.order[k]];
   PetscCall(PetscLogEventEnd(r->ev.grad, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -51,12 +51,24 @@ PetscErrorCode CsphLimiterFromName(MPI_Comm comm, const char *name, CsphLimiter 
   PetscFunctionReturn(0);
 }
 
-void CsphGradReflect(CsphGrad *g, PetscInt k)
+void CsphGradReflect(CsphGrad *g, PetscInt k, PetscBool noslip)
 {
   CsphParityReflect(CSPH_PARITY_SYMTENSOR, k, g->Li);
   CsphParityReflect(CSPH_PARITY_VECTOR, k, g->g[CSPH_Q_RHO]);
   CsphParityReflect(CSPH_PARITY_VECTOR, k, g->g[CSPH_Q_P]);
-  CsphParityReflect(CSPH_PARITY_TENSOR, k, &g->g[CSPH_Q_U][0]);
+  if (!noslip) CsphParityReflect(CSPH_PARITY_TENSOR, k, &g->g[CSPH_Q_U][0]);
+  else
+    for (int i = 0; i < CSPH_DIM; i++)
+      for (int j = 0; j < CSPH_DIM; j++)
+        if (j != k) g->g[CSPH_Q_U + i][j] = -g->g[CSPH_Q_U + i][j];
+}
+
+void CsphStressGradReflect(CsphStressGrad *g, PetscInt k, PetscBool noslip)
+{
+  for (int c = 0; c < CSPH_NSYM; c++) {
+    const PetscReal sc = !noslip && ((CsphSymRow(c) == k) != (CsphSymCol(c) == k)) ? -1.0 : 1.0;
+    for (int j = 0; j < CSPH_DIM; j++) g->g[c][j] *= j == k ? -sc : sc;
+  }
 }
 
 #if CSPH_DIM == 2

@@ -9,6 +9,7 @@ PetscErrorCode CsphViewReserve(CsphView *v, PetscInt n, PetscBool records)
   v->cap = n + n / 8 + 64;
   PetscCall(
     PetscMalloc6(v->cap, &v->rho, v->cap, &v->e, v->cap, &v->P, v->cap, &v->c, v->cap, &v->matidx, v->cap, &v->derr));
+  PetscCall(PetscMalloc3(v->cap, &v->G, v->cap, &v->vm, v->cap, &v->T));
   if (records) PetscCall(PetscMalloc1(v->cap, &v->rec));
   PetscFunctionReturn(0);
 }
@@ -17,6 +18,7 @@ PetscErrorCode CsphViewDestroy(CsphView *v)
 {
   PetscFunctionBegin;
   if (v->cap) PetscCall(PetscFree6(v->rho, v->e, v->P, v->c, v->matidx, v->derr));
+  if (v->cap) PetscCall(PetscFree3(v->G, v->vm, v->T));
   PetscCall(PetscFree(v->rec));
   v->cap = 0;
   PetscFunctionReturn(0);
@@ -52,6 +54,25 @@ void CsphDeriveEOS(const CsphMaterials *mats, PetscInt n, const PetscInt *mat, C
   }
 }
 
+void CsphDeriveStrength(const CsphMaterials *mats, const CsphStateLayout *L, const PetscReal *st, CsphView *v)
+{
+  if (L->nstress <= 0) return;
+  for (PetscInt m = 0; m < mats->nmat; m++) {
+    const CsphStrength *s   = &mats->strength[m];
+    const PetscInt     *idx = v->matidx + v->matstart[m], nm = v->matstart[m + 1] - v->matstart[m];
+    for (PetscInt k = 0; k < nm; k++) {
+      const PetscInt i = idx[k];
+      PetscReal      G = 0.0, Y;
+      if (s->ops.moduli) {
+        const PetscReal  *row = &st[i * L->bs];
+        CsphStrengthState q   = {v->rho[i], v->e[i], L->plastic >= 0 ? row[L->plastic] : 0.0, 0.0};
+        s->ops.moduli(s, &q, &G, &Y);
+        if (v->c[i] >= 0) v->c[i] = PetscSqrtReal(v->c[i] * v->c[i] + 4.0 * G / (3.0 * v->rho[i]));
+      }
+      v->G[i] = G;
+    }
+  }
+}
 /* Position, velocity, rho, P, impedance Z = rho c, index and material of each record. */
 void CsphDeriveRecords(const CsphStateLayout *L, PetscInt n, const PetscReal *st, const CsphView *v,
                        const PetscInt *mat, CsphPart *rec)
@@ -114,6 +135,7 @@ void CsphDerive(const CsphDeriveCtx *ctx, PetscInt n, PetscInt nown, const Petsc
 {
   CsphDeriveDensityEnergy(ctx->layout, n, st, k->rho0, v->rho, v->e);
   CsphDeriveEOS(ctx->mats, n, k->mat, v);
+  CsphDeriveStrength(ctx->mats, ctx->layout, st, v);
   CsphDeriveRecords(ctx->layout, n, st, v, k->mat, rec);
   CsphDeriveMeasures(ctx->geom, n, k->mass, rec);
   *hmax = CsphDeriveSmoothing(ctx->geom, ctx->eta, ctx->h_max, n, rec);

@@ -1,6 +1,7 @@
 /* The right-hand side of the particle ODE system (include/csph/rhs.h). */
 #include <csph/rhs.h>
 #include "../neighbours/walk.h"
+#include <csph/stress.h>
 
 PetscErrorCode CsphRHSCreate(MPI_Comm comm, const CsphPhysics *ph, const CsphDomain *dom, const CsphStateLayout *L,
                              CsphHalo *halo, CsphRHS *r)
@@ -39,6 +40,7 @@ PetscErrorCode CsphRHSDestroy(CsphRHS *r)
   PetscCall(CsphRecordsDestroy(&r->rec));
   PetscCall(PetscFree2(r->ps, r->acc));
   PetscCall(PetscFree2(r->gu, r->gs));
+  PetscCall(PetscFree5(r->su, r->ss, r->sacc, r->sgu, r->sgs));
   PetscCall(CsphCellListDestroy(&r->cl));
   r->cap = 0;
   PetscFunctionReturn(0);
@@ -60,6 +62,9 @@ static PetscErrorCode Reserve(CsphRHS *r, PetscInt n, PetscInt nall)
     r->cap = r->rec.cap;
     PetscCall(PetscMalloc2(r->cap, &r->ps, r->cap, &r->acc));
     PetscCall(PetscMalloc2(r->cap, &r->gu, r->cap, &r->gs));
+    PetscCall(PetscFree5(r->su, r->ss, r->sacc, r->sgu, r->sgs));
+    if (r->L->nstress > 0)
+      PetscCall(PetscMalloc5(r->cap, &r->su, r->cap, &r->ss, r->cap, &r->sacc, r->cap, &r->sgu, r->cap, &r->sgs));
   }
   PetscFunctionReturn(0);
 }
@@ -145,6 +150,28 @@ static PetscErrorCode HaloReach(CsphRHS *r, PetscInt n, const PetscReal *X, Pets
   PetscFunctionReturn(0);
 }
 
+/* Stress and shear impedance of every record: owned and halo from their state rows, a mirror
+   ghost from its source reflected like a symmetric tensor (a no-slip wall's ghost keeps it: its
+   tangential traction then equals its source's, and with the reversed tangential velocity the
+   shear contact stops the motion along the wall); then in the cell order of the records. */
+static void SolidRecords(CsphRHS *r)
+{
+  const CsphStateLayout *L     = r->L;
+  const PetscInt         nreal = r->rec.nown + r->rec.nhalo;
+  for (PetscInt k = 0; k < r->rec.n; k++) {
+    CsphSolidPart *q = &r->su[k];
+    if (k < nreal) {
+      const PetscReal *S = &r->st[k * L->bs + L->stress];
+      for (int c = 0; c < CSPH_NSYM; c++) q->S[c] = S[c];
+      q->Zs = PetscSqrtReal(r->view.rho[k] * r->view.G[k]);
+    } else {
+      *q = r->su[r->rec.msrc[k]];
+      if (r->rec.mbc[k] != CSPH_BC_NOSLIP) CsphParityReflect(CSPH_PARITY_SYMTENSOR, r->rec.mdim[k], q->S);
+    }
+  }
+  for (PetscInt k = 0; k < r->rec.n; k++) r->ss[k] = r->su[r->cl.order[k]];
+}
+
 /* Halo state, derived quantities, admissibility and halo reach, mirror ghosts and cell lists of
    the state X (owned rows): everything a pass over pairs needs. *ok = PETSC_FALSE (on every rank)
    when the state cannot be evaluated; r->fail says why. */
@@ -188,6 +215,7 @@ static PetscErrorCode Prepare(CsphRHS *r, const PetscReal *X, PetscBool *ok)
   PetscCall(CsphAddMirrors(r->dom, ph->geom, L, ph->kernel.support * r->hmax, &r->rec));
   PetscCall(Reserve(r, n + nh, r->rec.n));
   PetscCall(CsphRHSNeighbours(r));
+  if (L->nstress > 0) SolidRecords(r);
   PetscFunctionReturn(0);
 }
 
@@ -216,6 +244,25 @@ static PetscErrorCode SearchH(CsphRHS *r, PetscReal *href)
   /* within 2^(3/4) of the largest: one grid for all, as if no particle were large */
   *href = k <= 3 ? r->hmax : r->hmax * PetscPowReal(2.0, -0.25 * k);
   PetscFunctionReturn(0);
+}
+
+/* Jaumann rate of the deviatoric stress (include/csph/stress.h) from the velocity gradient the
+   pairs accumulated, with the hoop strain rate U^r/r of a torus (0 in plane strain). */
+static void StressRates(CsphRHS *r, const PetscReal *X, PetscReal *F)
+{
+  const CsphStateLayout *L = r->L;
+  const PetscInt         n = r->halo->nown;
+  for (PetscInt k = 0; k < r->rec.n; k++) {
+    const PetscInt i = r->ps[k].src;
+    if (i >= n) continue;
+#if CSPH_DIM == 2
+    const PetscReal *x    = &X[i * L->bs];
+    const PetscReal  hoop = r->ph->geom->axis ? x[L->u] / r->ps[k].r : 0.0;
+    CsphStressRate(r->view.G[i], &x[L->stress], r->sacc[k].gu, hoop, &F[i * L->bs + L->stress]);
+#else
+    (void)X, (void)F, (void)L; /* 3-D strength: refused at set-up (CsphMaterialsPlasticReturn) */
+#endif
+  }
 }
 
 PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
@@ -247,8 +294,9 @@ PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
     f[L->E]   = r->acc[k].dE;
     for (PetscInt c = L->E + 1; c < L->bs; c++) f[c] = 0.0; /* optional blocks: their physics adds to them */
   }
+  if (L->nstress > 0) StressRates(r, X, F);
   {
-    const CsphSourceCtx sctx = {&ph->scheme, L, (PetscBool)(ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE)};
+    const CsphSourceCtx sctx = {&ph->scheme, L, (PetscBool)(ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE), X};
     ph->geom->sources(&sctx, n, r->rec.p, F);
   }
   /* the internal energy from the same pair terms: de = dE - U.dU (the internal form in the energy

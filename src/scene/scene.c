@@ -156,6 +156,26 @@ static PetscErrorCode BodySetFromOptions(PetscOptionItems *PetscOptionsObject, M
                                  &nv, CSPH_ANY, &set));
   CsphRequire(comm, !set || (b->wave[1] > 0 && PetscAbsReal(b->wave[0]) < 1),
               "%s: expected amplitude (|A| < 1), wavelength (> 0)", opt);
+  b->radial[0] = b->radial[1] = 0;
+  nv                          = 2;
+  OPT("radial_velocity");
+  PetscCall(CsphOptionsRealArray(opt, "Radial velocity U_r += v R / r (incompressible collapse): v, R", b->radial, 0,
+                                 &nv, CSPH_ANY, &set));
+  CsphRequire(comm, !set || (nv == 2 && b->radial[1] > 0), "%s: expected velocity, radius (> 0)", opt);
+  b->pulse[0] = b->pulse[1] = b->pulse[2] = b->pulse[3] = 0;
+  nv                                                    = 4;
+  OPT("pulse");
+  PetscCall(CsphOptionsRealArray(opt, "Velocity pulse U_k += A exp(-((x - x0)/w)^2): A, x0, w, k", b->pulse, 0, &nv,
+                                 CSPH_ANY, &set));
+  CsphRequire(comm, !set || (nv == 4 && b->pulse[2] > 0 && (b->pulse[3] == 0 || b->pulse[3] == 1)),
+              "%s: expected amplitude, centre, width (> 0), component (0 or 1)", opt);
+  b->mode[0] = b->mode[1] = b->mode[2] = 0;
+  nv                                   = 3;
+  OPT("mode");
+  PetscCall(CsphOptionsRealArray(opt, "Standing velocity mode U_k += A sin(2 pi x / lambda): A, lambda, k", b->mode, 0,
+                                 &nv, CSPH_ANY, &set));
+  CsphRequire(comm, !set || (nv == 3 && b->mode[1] > 0 && (b->mode[2] == 0 || b->mode[2] == 1)),
+              "%s: expected amplitude, wavelength (> 0), component (0 or 1)", opt);
   OPT("dx");
   PetscCall(CsphOptionsReal(opt, "Particle spacing of this body", sc->dx, &b->dx, CSPH_POSITIVE, NULL));
   /* a body thinner than its spacing would get particles of a vanishing volume and h */
@@ -233,6 +253,15 @@ static void InitialState(const CsphBody *b, const CsphMaterials *mats, const Csp
     u[0] += c * sn;
     e = m->ops.energy(m, rho, P + c * c * b->rho * sn);
   }
+  /* a velocity field of zero divergence in r-z, U_r = v R / r (Verney's imploding shell) */
+  if (b->radial[1] > 0) u[0] += b->radial[0] * b->radial[1] / x[0];
+  /* a velocity pulse (waves across interfaces: it splits into two halves running at +-c) */
+  if (b->pulse[2] > 0) {
+    const PetscReal q = (x[0] - b->pulse[1]) / b->pulse[2];
+    u[(int)b->pulse[3]] += b->pulse[0] * PetscExpReal(-q * q);
+  }
+  /* a standing velocity mode (elastic wave speeds: it oscillates at omega = 2 pi c / lambda) */
+  if (b->mode[1] > 0) u[(int)b->mode[2]] += b->mode[0] * PetscSinReal(2 * PETSC_PI * x[0] / b->mode[1]);
   for (PetscInt k = 0; k < L->bs; k++) s[k] = 0.0;
   for (int d = 0; d < CSPH_DIM; d++) {
     s[L->x + d] = x[d];

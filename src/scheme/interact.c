@@ -10,21 +10,25 @@
 #include "../neighbours/walk.h"
 
 typedef struct {
-  const CsphPart      *ps;
-  const CsphGrad      *gs;
-  CsphAcc             *acc;
-  CsphKernelType       kt;
-  PetscReal            sigma;
-  CsphPairFactorFn     K;
-  CsphRiemannFn        rs; /* NULL: the acoustic solver, inlined */
-  CsphLimiterFn        lim;
-  PetscBool            shock;    /* two-shock impedance (CsphShockImpedance) */
-  const CsphMaterials *mats;     /* per material: shock slope, lowest pressure; pair table */
-  const PetscInt      *msrc;     /* mirror ghost -> its source (indices >= nreal) */
-  PetscInt             nreal;    /* owned + halo records; mirror ghosts follow */
-  PetscBool            split;    /* -csph_strain split */
-  PetscBool            exchange; /* -csph_axis_energy exchange: the scheme's own factor in the zone's energy terms */
-  const PetscReal     *rho0;     /* reference densities of the owned + halo records */
+  const CsphPart       *ps;
+  const CsphGrad       *gs;
+  CsphAcc              *acc;
+  CsphKernelType        kt;
+  PetscReal             sigma;
+  CsphPairFactorFn      K;
+  CsphRiemannFn         rs; /* NULL: the acoustic solver, inlined */
+  CsphLimiterFn         lim;
+  PetscBool             shock;    /* two-shock impedance (CsphShockImpedance) */
+  const CsphMaterials  *mats;     /* per material: shock slope, lowest pressure; pair table */
+  const PetscInt       *msrc;     /* mirror ghost -> its source (indices >= nreal) */
+  const PetscInt       *mbc;      /* mirror ghost -> the boundary it mirrors */
+  PetscInt              nreal;    /* owned + halo records; mirror ghosts follow */
+  PetscBool             split;    /* -csph_strain split */
+  PetscBool             exchange; /* -csph_axis_energy exchange: the scheme's own factor in the zone's energy terms */
+  const PetscReal      *rho0;     /* reference densities of the owned + halo records */
+  const CsphSolidPart  *ss;       /* solids: stress and shear impedance per sorted record (NULL: a gas run) */
+  CsphSolidAcc         *sacc;     /* ... velocity-gradient accumulators */
+  const CsphStressGrad *sg;       /* ... stress gradients (MUSCL) */
 } ForceCtx;
 
 static inline const CsphMaterialPair *MaterialPair(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b)
@@ -205,18 +209,77 @@ static inline void Muscl(const ForceCtx *ctx, const CsphPart *a, const CsphGrad 
     l2[k]  = ql[k] + dl;
     r2s[k] = qr[k] - dr;
   }
-  /* positivity: a pair whose reconstructed density or pressure is not positive stays first order */
-  if (l2[CSPH_Q_RHO] > 0 && r2s[CSPH_Q_RHO] > 0 && l2[CSPH_Q_P] > 0 && r2s[CSPH_Q_P] > 0)
+  /* positivity: a pair whose reconstructed density or pressure (above the material's lowest, so
+     a solid in tension is reconstructed too) is not positive stays first order */
+  const PetscReal pmin = ctx->mats->pmin[a->mat];
+  if (l2[CSPH_Q_RHO] > 0 && r2s[CSPH_Q_RHO] > 0 && l2[CSPH_Q_P] > pmin && r2s[CSPH_Q_P] > pmin)
     for (int k = 0; k < CSPH_NQ; k++) {
       ql[k] = l2[k];
       qr[k] = r2s[k];
     }
 }
 
+/* Solids (Parshikov & Medin 2002; docs/method-notes.md 11): the traction S.n of the deviator on
+   the unit normal nh, split into its normal part snn = nh.S.nh, which enters the normal contact
+   problem as P - snn with the longitudinal impedance, and its tangential part t = S.nh - snn nh. */
+static inline void Traction(const PetscReal S[CSPH_NSYM], const PetscReal nh[CSPH_DIM], PetscReal t[CSPH_DIM],
+                            PetscReal *snn)
+{
+  CsphSymMult(S, nh, t);
+  *snn = CsphDot(t, nh);
+  for (int k = 0; k < CSPH_DIM; k++) t[k] -= *snn * nh[k];
+}
+/* The shear contact problem along nh: tangential velocities vl, vr and tractions tl, tr with the
+   shear impedances Zl, Zr, the acoustic solution of the same form as the normal one
+   (rho du_t/dt = d sigma_nt/dn, d sigma_nt/dt = G du_t/dn): traction ts and velocity vs at the
+   contact. Against a fluid (Z = 0) the traction is the fluid's, zero: free slip. */
+static inline void ShearContact(PetscReal Zl, PetscReal Zr, const PetscReal vl[CSPH_DIM], const PetscReal vr[CSPH_DIM],
+                                const PetscReal tl[CSPH_DIM], const PetscReal tr[CSPH_DIM], PetscReal ts[CSPH_DIM],
+                                PetscReal vs[CSPH_DIM])
+{
+  const PetscReal z = Zl + Zr;
+  for (int k = 0; k < CSPH_DIM; k++) {
+    ts[k] = z > 0 ? (Zl * tr[k] + Zr * tl[k] + Zl * Zr * (vr[k] - vl[k])) / z : 0.0;
+    vs[k] = z > 0 ? (Zl * vl[k] + Zr * vr[k] + tr[k] - tl[k]) / z : 0.5 * (vl[k] + vr[k]);
+  }
+}
+/* velocity gradient of a particle: G_ij += -c (U*_i - U_i) m_j (the strain's divergence, eq. 12/15,
+   is its trace) */
+static inline void GradAdd(CsphSolidAcc *g, PetscReal c, const PetscReal us[CSPH_DIM], const PetscReal u[CSPH_DIM],
+                           const PetscReal m[CSPH_DIM])
+{
+  for (int i = 0; i < CSPH_DIM; i++)
+    for (int j = 0; j < CSPH_DIM; j++) g->gu[i * CSPH_DIM + j] -= c * (us[i] - u[i]) * m[j];
+}
+
+/* The stress of the two sides at the pair midpoint, limited as the other quantities (the same
+   half-increments that may not cross); no bound like the pressure's: a deviator has no sign. */
+static inline void MusclStress(const ForceCtx *ctx, const CsphStressGrad *ga, const CsphStressGrad *gb,
+                               const PetscReal dx[CSPH_DIM], PetscReal *Sl, PetscReal *Sr)
+{
+  for (int c = 0; c < CSPH_NSYM; c++) {
+    const PetscReal D  = Sr[c] - Sl[c];
+    PetscReal       dl = 0.5 * ctx->lim(-CsphDot(ga->g[c], dx), D);
+    PetscReal       dr = 0.5 * ctx->lim(-CsphDot(gb->g[c], dx), D);
+    if (PetscAbsReal(dl + dr) > PetscAbsReal(D)) {
+      const PetscReal f = D / (dl + dr);
+      dl *= f;
+      dr *= f;
+    }
+    Sl[c] += dl;
+    Sr[c] -= dr;
+  }
+}
+
+static inline PetscBool WallGhost(const ForceCtx *ctx, const CsphPart *p)
+{
+  return (PetscBool)(p->src >= ctx->nreal && ctx->mbc[p->src] != CSPH_BC_AXIS);
+}
+
 /* MUSCL and/or correction (eqs. 15-17). muscl, kgc are compile-time constants at the call
    sites below, so each variant compiles to its own loop. */
 static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab,
-                               const ForceCtx *ctx, PetscBool muscl, PetscBool kgc)
+                               const ForceCtx *ctx, PetscBool muscl, PetscBool kgc, PetscBool solid)
 {
   const CsphPart *a = &ctx->ps[i], *b = &ctx->ps[j];
   CsphAcc        *fa = &ctx->acc[i], *fb = &ctx->acc[j];
@@ -240,7 +303,16 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
      on the wall, which would take away the wall's reaction (Noh: the particle at the axis is
      not stopped, overheats and throws out its neighbour); the first-order pair is the
      reflecting-wall Godunov condition */
-  if (muscl && MaterialPair(ctx, a, b)->reconstruct && !self) Muscl(ctx, a, &ctx->gs[i], &ctx->gs[j], dx, ql, qr);
+  PetscReal Sl[CSPH_NSYM], Sr[CSPH_NSYM];
+  if (solid)
+    for (int c = 0; c < CSPH_NSYM; c++) {
+      Sl[c] = ctx->ss[i].S[c];
+      Sr[c] = ctx->ss[j].S[c];
+    }
+  if (muscl && MaterialPair(ctx, a, b)->reconstruct && !self) {
+    Muscl(ctx, a, &ctx->gs[i], &ctx->gs[j], dx, ql, qr);
+    if (solid) MusclStress(ctx, &ctx->sg[i], &ctx->sg[j], dx, Sl, Sr);
+  }
   if (kgc) {
     /* symmetric L_ab^-1 = (L_a^-1 + L_b^-1)/2 keeps the pair force antisymmetric */
     const PetscReal *La = ctx->gs[i].Li, *Lb = ctx->gs[j].Li;
@@ -249,15 +321,53 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
     CsphSymMult(Lab, e, m);
     for (int k = 0; k < CSPH_DIM; k++) n[k] = -m[k];
   }
+  /* solids: the normal stress joins the pressure of each side (unreconstructed: first order in S) */
+  PetscReal nn = 1.0, nh[CSPH_DIM] = {0}, tl[CSPH_DIM], tr[CSPH_DIM], ts[CSPH_DIM], vs[CSPH_DIM], us[CSPH_DIM];
+  if (solid) {
+    PetscReal snl, snr;
+    nn = PetscSqrtReal(CsphDot(n, n));
+    for (int k = 0; k < CSPH_DIM; k++) nh[k] = n[k] / nn;
+    Traction(Sl, nh, tl, &snl);
+    Traction(Sr, nh, tr, &snr);
+    ql[CSPH_Q_P] -= snl;
+    qr[CSPH_Q_P] -= snr;
+  }
   CsphContactState l, r;
   Contact(ctx, a, b, ql, qr, n, &l, &r, &Ps, &Us);
+  /* a rigid wall pushes and never pulls: a solid leaves it instead of sticking (the axis is a
+     symmetry line, not a wall, and carries tension); nor do two materials pull on each other
+     (their pair's floor is 0, the pair table): where the contact would be in tension, the two
+     faces separate and carry no shear either */
+  const PetscBool release = (PetscBool)(solid && (WallGhost(ctx, a) || WallGhost(ctx, b) || a->mat != b->mat));
+  if (release) Ps = PetscMax(Ps, 0.0);
   PairFactors(ctx, a, b, gw, &ca, &cb, &ea, &eb);
-  /* momentum and energy (eqs. 16-17): exact pair exchange of P~* along n and P~* U~* */
-  const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps;
-  for (int k = 0; k < CSPH_DIM; k++) fa->du[k] += ta * n[k];
-  fa->dE += ea / a->rho * Ps * Us;
-  for (int k = 0; k < CSPH_DIM; k++) fb->du[k] -= tb * n[k];
-  fb->dE -= eb / b->rho * Ps * Us;
+  /* momentum and energy (eqs. 16-17): exact pair exchange of P~* along n and P~* U~*; a solid's
+     traction adds its tangential part -|n| ts and that part's work */
+  if (solid) {
+    PetscReal       vl[CSPH_DIM], vr[CSPH_DIM];
+    const PetscReal ul = CsphDot(&ql[CSPH_Q_U], nh), ur = CsphDot(&qr[CSPH_Q_U], nh);
+    for (int k = 0; k < CSPH_DIM; k++) {
+      vl[k] = ql[CSPH_Q_U + k] - ul * nh[k];
+      vr[k] = qr[CSPH_Q_U + k] - ur * nh[k];
+    }
+    if (release && Ps <= 0) ShearContact(0.0, 0.0, vl, vr, tl, tr, ts, vs);
+    else ShearContact(ctx->ss[i].Zs, ctx->ss[j].Zs, vl, vr, tl, tr, ts, vs);
+    const PetscReal Pw = Ps * Us - nn * CsphDot(ts, vs), ta = ca / a->rho, tb = cb / b->rho;
+    for (int k = 0; k < CSPH_DIM; k++) {
+      const PetscReal fk = Ps * n[k] - nn * ts[k];
+      fa->du[k] += ta * fk;
+      fb->du[k] -= tb * fk;
+      us[k] = Us * n[k] / (nn * nn) + vs[k]; /* the contact velocity vector */
+    }
+    fa->dE += ea / a->rho * Pw;
+    fb->dE -= eb / b->rho * Pw;
+  } else {
+    const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps;
+    for (int k = 0; k < CSPH_DIM; k++) fa->du[k] += ta * n[k];
+    fa->dE += ea / a->rho * Ps * Us;
+    for (int k = 0; k < CSPH_DIM; k++) fb->du[k] -= tb * n[k];
+    fb->dE -= eb / b->rho * Ps * Us;
+  }
   if (kgc) {
     /* strain (eq. 15): each side projects with its own L^-1 */
     const PetscReal *La = ctx->gs[i].Li, *Lb = ctx->gs[j].Li;
@@ -266,6 +376,10 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
     CsphSymMult(La, e, na);
     for (int k = 0; k < CSPH_DIM; k++) na[k] = -na[k];
     CsphSymMult(Lb, e, nb);
+    if (solid) {
+      GradAdd(&ctx->sacc[i], ca, us, a->u, na);
+      GradAdd(&ctx->sacc[j], cb, us, b->u, nb);
+    }
     const PetscReal ula = CsphDot(&ql[CSPH_Q_U], na), ura = CsphDot(&qr[CSPH_Q_U], na);
     const PetscReal ulb = CsphDot(&qr[CSPH_Q_U], nb), urb = CsphDot(&ql[CSPH_Q_U], nb);
     if (ctx->split) {
@@ -280,7 +394,15 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
       fa->deps -= ca * (Ua - CsphDot(a->u, na));
       fb->deps -= cb * (Ub - CsphDot(b->u, nb));
     }
-  } else if (ctx->split) {
+    return;
+  }
+  if (solid) {
+    PetscReal nb[CSPH_DIM];
+    for (int k = 0; k < CSPH_DIM; k++) nb[k] = -n[k];
+    GradAdd(&ctx->sacc[i], ca, us, a->u, n);
+    GradAdd(&ctx->sacc[j], cb, us, b->u, nb);
+  }
+  if (ctx->split) {
     const PetscReal Um = 0.5 * (l.U + r.U);
     PetscReal       wa, wb;
     SplitWeights(ctx, a, b, ca, cb, &wa, &wb);
@@ -294,17 +416,27 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
 
 static inline void PairMuscl(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab, void *c)
 {
-  PairGeneral(i, j, dx, r2, hab, (const ForceCtx *)c, PETSC_TRUE, PETSC_FALSE);
+  PairGeneral(i, j, dx, r2, hab, (const ForceCtx *)c, PETSC_TRUE, PETSC_FALSE, PETSC_FALSE);
 }
 static inline void PairKgc(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab, void *c)
 {
-  PairGeneral(i, j, dx, r2, hab, (const ForceCtx *)c, PETSC_FALSE, PETSC_TRUE);
+  PairGeneral(i, j, dx, r2, hab, (const ForceCtx *)c, PETSC_FALSE, PETSC_TRUE, PETSC_FALSE);
 }
 static inline void PairMusclKgc(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab,
                                 void *c)
 {
-  PairGeneral(i, j, dx, r2, hab, (const ForceCtx *)c, PETSC_TRUE, PETSC_TRUE);
+  PairGeneral(i, j, dx, r2, hab, (const ForceCtx *)c, PETSC_TRUE, PETSC_TRUE, PETSC_FALSE);
 }
+/* solids: the same routine with the stress-carrying contact, in each of the four variants */
+#define SOLID_PAIR(name, muscl, kgc) \
+  static inline void name(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab, void *c) \
+  { \
+    PairGeneral(i, j, dx, r2, hab, (const ForceCtx *)c, muscl, kgc, PETSC_TRUE); \
+  }
+SOLID_PAIR(PairSolid, PETSC_FALSE, PETSC_FALSE)
+SOLID_PAIR(PairSolidMuscl, PETSC_TRUE, PETSC_FALSE)
+SOLID_PAIR(PairSolidKgc, PETSC_FALSE, PETSC_TRUE)
+SOLID_PAIR(PairSolidMusclKgc, PETSC_TRUE, PETSC_TRUE)
 
 PetscErrorCode CsphRHSPairs(CsphRHS *r)
 {
@@ -325,11 +457,23 @@ PetscErrorCode CsphRHSPairs(CsphRHS *r)
   ctx.shock    = ph->riemann.shock;
   ctx.mats     = &ph->mats;
   ctx.msrc     = r->rec.msrc;
+  ctx.mbc      = r->rec.mbc;
   ctx.nreal    = r->rec.nown + r->rec.nhalo;
   ctx.split    = (PetscBool)(ph->strain == CSPH_STRAIN_SPLIT);
   ctx.exchange = (PetscBool)(ph->scheme.conservative && ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE);
   ctx.rho0     = r->k.rho0;
-  if (ph->reconstruction == CSPH_RECON_MUSCL && ph->correction == CSPH_CORR_KGC)
+  ctx.ss       = r->ss;
+  ctx.sacc     = r->sacc;
+  ctx.sg       = r->sgs;
+  if (r->L->nstress > 0) {
+    const PetscBool muscl = (PetscBool)(ph->reconstruction == CSPH_RECON_MUSCL);
+    const PetscBool kgc   = (PetscBool)(ph->correction == CSPH_CORR_KGC);
+    PetscCall(PetscArrayzero(r->sacc, r->rec.n));
+    if (muscl && kgc) CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairSolidMusclKgc, &ctx);
+    else if (muscl) CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairSolidMuscl, &ctx);
+    else if (kgc) CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairSolidKgc, &ctx);
+    else CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairSolid, &ctx);
+  } else if (ph->reconstruction == CSPH_RECON_MUSCL && ph->correction == CSPH_CORR_KGC)
     CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairMusclKgc, &ctx);
   else if (ph->reconstruction == CSPH_RECON_MUSCL) CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairMuscl, &ctx);
   else if (ph->correction == CSPH_CORR_KGC) CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairKgc, &ctx);

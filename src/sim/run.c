@@ -142,14 +142,17 @@ static PetscErrorCode Step(CsphSim *sim, Vec X, PetscInt n, PetscBool *ok, CsphF
     PetscCall(TSSolve(ti->ts, X));
     PetscCall(TSGetConvergedReason(ti->ts, &reason));
     if (!rhs->fail.set && reason >= 0) {
+      CsphConstants k;
+      PetscReal     t1;
+      PetscCall(CsphParticlesGetConstants(&sim->P, &k));
+      PetscCall(TSGetTime(ti->ts, &t1));
       PetscCall(VecGetArray(X, &x));
       CsphStateDualSync(&sim->P.layout, n, x);
+      PetscCall(CsphMaterialsPlasticReturn(&sim->ph.mats, &sim->P.layout, n, x, k.mat, k.rho0, t1 - L->t));
       PetscCall(VecRestoreArray(X, &x));
       PetscCall(TSGetTime(ti->ts, &L->t));
       PetscCall(TSGetStepNumber(ti->ts, &L->step));
       PetscCall(TSGetTimeStep(ti->ts, &L->dt_next));
-      CsphConstants k;
-      PetscCall(CsphParticlesGetConstants(&sim->P, &k));
       PetscCall(VecGetArrayRead(X, &xr));
       PetscCall(CsphStepCheck(ti, &dctx, &sim->dom, n, xr, &k, L->t));
       PetscCall(VecRestoreArrayRead(X, &xr));

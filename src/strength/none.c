@@ -14,6 +14,8 @@ PetscErrorCode CsphStrengthCreate_None(CsphStrength *s)
   s->ops.setfromoptions = SetFromOptions;
   s->ops.nstress        = 0;
   s->ops.plastic        = PETSC_FALSE;
+  s->ops.moduli         = NULL;
+  s->ops.temperature    = NULL;
   s->ops.destroy        = NULL;
   s->data               = NULL;
   return 0;

@@ -1,6 +1,8 @@
 /* Registry of strength models (include/csph/strength.h). */
 #include <csph/strength.h>
 #include <csph/options.h>
+#include <csph/material.h>
+#include <csph/stress.h>
 
 PetscFunctionList CsphStrengthList = NULL;
 
@@ -9,5 +11,36 @@ PetscErrorCode CsphStrengthRegisterAll(void)
   PetscFunctionBegin;
   if (CsphStrengthList) PetscFunctionReturn(0);
   PetscCall(CsphRegister(&CsphStrengthList, "none", CsphStrengthCreate_None));
+  PetscCall(CsphRegister(&CsphStrengthList, "elastic", CsphStrengthCreate_Elastic));
+  PetscCall(CsphRegister(&CsphStrengthList, "elastic_plastic", CsphStrengthCreate_ElasticPlastic));
+  PetscCall(CsphRegister(&CsphStrengthList, "johnson_cook", CsphStrengthCreate_JohnsonCook));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphMaterialsPlasticReturn(const CsphMaterials *mats, const CsphStateLayout *L, PetscInt n,
+                                          PetscReal *st, const PetscInt *mat, const PetscReal *rho0, PetscReal dt)
+{
+  PetscFunctionBegin;
+  if (L->nstress <= 0) PetscFunctionReturn(0);
+  PetscCheck(CSPH_DIM == 2, PETSC_COMM_SELF, PETSC_ERR_SUP, "strength is not yet in the 3-D build");
+  for (PetscInt i = 0; i < n; i++) {
+    const CsphStrength *s = &mats->strength[mat[i]];
+    PetscReal          *x = &st[i * L->bs];
+    if (!s->ops.moduli) continue;
+    CsphStrengthState q = {rho0[i] * PetscExpReal(-x[L->eps]), CsphStateInternal(L, x, CsphStateKinetic(L, x)),
+                           L->plastic >= 0 ? x[L->plastic] : 0.0, 0.0};
+    PetscReal         G, Y;
+    s->ops.moduli(s, &q, &G, &Y);
+    /* a rate-dependent yield: the rate of the plastic strain this step's return would make at the
+       static yield, then the yield at that rate (one fixed-point step; rate-independent models
+       return the same Y) */
+    const PetscReal seq = CsphVonMises(&x[L->stress]);
+    if (seq > Y && dt > 0) {
+      q.rate = (seq - Y) / (3.0 * G * dt);
+      s->ops.moduli(s, &q, &G, &Y);
+    }
+    const PetscReal dp = CsphRadialReturn(G, Y, &x[L->stress]);
+    if (L->plastic >= 0) x[L->plastic] += dp;
+  }
   PetscFunctionReturn(0);
 }

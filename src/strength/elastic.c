@@ -1,0 +1,84 @@
+/* Elastic (Hooke's law for the deviator, shear modulus G) and elastic-perfectly plastic (von
+   Mises yield stress Y, Wilkins 1964) solids. Both carry the deviatoric stress of
+   include/csph/stress.h; the plastic one also the equivalent plastic strain of its returns. */
+#include <csph/strength.h>
+#include <csph/dim.h>
+#include <csph/options.h>
+
+typedef struct {
+  PetscReal G, Y;
+} Elastic;
+
+static void Moduli(const CsphStrength *s, const CsphStrengthState *q, PetscReal *G, PetscReal *Y)
+{
+  const Elastic *d = (const Elastic *)s->data;
+  (void)q;
+  *G = d->G;
+  *Y = d->Y;
+}
+
+/* -csph_material_<name>_<key>, required: a steel and a beryllium differ by a factor of two, so
+   there is no default; the case says which */
+static PetscErrorCode Option(PetscOptionItems *PetscOptionsObject, const char *material, const char *key,
+                             const char *help, PetscReal *v)
+{
+  char      opt[128];
+  PetscBool set;
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_material_%s_%s", material, key));
+  PetscCall(CsphOptionsReal(opt, help, *v, v, CSPH_POSITIVE, &set));
+  CsphRequire(PetscOptionsObject->comm, set, "%s: a solid needs its %s", opt, help);
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SetFromOptionsElastic(PetscOptionItems *PetscOptionsObject, CsphStrength *s, const char *material)
+{
+  Elastic *d = (Elastic *)s->data;
+
+  PetscFunctionBegin;
+  d->G = 1.0;
+  d->Y = PETSC_MAX_REAL;
+  PetscCall(Option(PetscOptionsObject, material, "shear_modulus", "shear modulus G", &d->G));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SetFromOptionsPlastic(PetscOptionItems *PetscOptionsObject, CsphStrength *s, const char *material)
+{
+  Elastic *d = (Elastic *)s->data;
+
+  PetscFunctionBegin;
+  PetscCall(SetFromOptionsElastic(PetscOptionsObject, s, material));
+  d->Y = 1.0;
+  PetscCall(Option(PetscOptionsObject, material, "yield", "yield stress Y (von Mises)", &d->Y));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Destroy(CsphStrength *s)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(s->data));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode Create(CsphStrength *s, PetscBool plastic)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscNew((Elastic **)&s->data));
+  s->ops.setfromoptions = plastic ? SetFromOptionsPlastic : SetFromOptionsElastic;
+  s->ops.nstress        = CSPH_NSYM;
+  s->ops.plastic        = plastic;
+  s->ops.moduli         = Moduli;
+  s->ops.temperature    = NULL;
+  s->ops.destroy        = Destroy;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphStrengthCreate_Elastic(CsphStrength *s)
+{
+  return Create(s, PETSC_FALSE);
+}
+PetscErrorCode CsphStrengthCreate_ElasticPlastic(CsphStrength *s)
+{
+  return Create(s, PETSC_TRUE);
+}
