@@ -108,3 +108,13 @@ set_tests_properties(paraview_verney PROPERTIES FIXTURES_REQUIRED verney)
 # R = (Z1 - Z2)/(Z1 + Z2) within 2 % (the issue's bound; measured +0.02 % and 0.00 %)
 add_test(NAME interface_steel_pmma COMMAND ${PY} ${SRC}/test/check_interface.py $<TARGET_FILE:csph_exe>
          ${SRC}/cases/interface_steel_pmma.opts ${CMAKE_BINARY_DIR}/test-output/interface 0.02)
+
+# two tin droplets colliding head-on (issue 13), reduced (dx 50 um, to 3 us): the harmonic scheme
+# keeps total z-momentum and energy to round-off over the run (measured 2e-16 and 6e-15 at 25 um
+# over 10 us; bounds 1e-13 and 1e-12, round-off of a few thousand steps); parshikov2000 does not
+# (its drift must exceed 1e-7: measured in scripts/droplets)
+add_test(NAME droplets_conservation COMMAND ${PY} ${SRC}/test/check_conservation.py $<TARGET_FILE:csph_exe>
+         ${SRC}/cases/tin_droplets.opts ${CMAKE_BINARY_DIR}/test-output/droplets 1e-13 1e-12 -csph_dx 5e-5 -csph_t_end 3e-6)
+add_test(NAME droplets_parshikov2000_drifts COMMAND ${PY} ${SRC}/test/check_conservation.py $<TARGET_FILE:csph_exe>
+         ${SRC}/cases/tin_droplets.opts ${CMAKE_BINARY_DIR}/test-output/droplets_p2000 1 1e-7 --expect-drift -csph_dx 5e-5
+         -csph_t_end 3e-6 -csph_scheme parshikov2000)

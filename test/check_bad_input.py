@@ -103,13 +103,15 @@ rows += [
     (["-csph_material_gas_strength", "johnson_cook", "-csph_material_gas_jc_Tmelt", "200"], "-csph_material_gas_jc_Tmelt", 1, True),
     (["-csph_body0_mode", "1e-6,1,2"], "-csph_body0_mode", 1, True),
     (["-csph_body0_radial_velocity", "1,-1"], "-csph_body0_radial_velocity", 1, True),
+    (["-csph_body0_pulse", "1e-6,0.5,0,0"], "-csph_body0_pulse", 1, True),
+    (["-csph_body0_pulse", "1e-6,0.5,0.1,3"], "-csph_body0_pulse", 1, True),
 ]
 # lists: wrong length, a bad element, a bare flag
 for opt, n in [("-csph_domain", 4), ("-csph_body0_box", 4), ("-csph_body1_box", 4), ("-csph_body0_velocity", 2), ("-csph_body0_wave", 2),
-               ("-csph_body0_mode", 3), ("-csph_body0_radial_velocity", 2)]:
+               ("-csph_body0_mode", 3), ("-csph_body0_radial_velocity", 2), ("-csph_body0_pulse", 4)]:
     good = {"-csph_domain": ["0", "1", "0", "0.02"], "-csph_body0_box": ["0", "0.5", "0", "0.02"], "-csph_body1_box": ["0.5", "1", "0", "0.02"],
             "-csph_body0_velocity": ["0", "0"], "-csph_body0_wave": ["1e-6", "1"], "-csph_body0_mode": ["1e-6", "1", "0"],
-            "-csph_body0_radial_velocity": ["0", "0.5"]}[opt]
+            "-csph_body0_radial_velocity": ["0", "0.5"], "-csph_body0_pulse": ["1e-6", "0.5", "0.1", "0"]}[opt]
     for bad in ["nan", "inf", "abc"]:
         rows.append(([opt, ",".join([bad] + good[1:])], opt, 1, True))
     rows.append(([opt, ",".join(good + ["5"])], opt, 1, True))     # issue 9 #16: a fifth number

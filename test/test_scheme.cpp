@@ -287,12 +287,13 @@ static std::string AxisBlob(const char *extra)
          " -csph_body0_box 0,0.4,0,0.2 -csph_body0_rho 1 -csph_body0_p 1" + extra;
 }
 
-TEST_CASE("the axis zone conserves total energy per RHS with -csph_axis_energy exchange", "[conservation][axis]")
+TEST_CASE("the axis zone conserves total energy and z-momentum per RHS with -csph_axis_energy exchange",
+          "[conservation][axis]")
 {
-  // docs/method-notes.md 4: with the scheme's symmetric pair factor in every energy exchange and no
-  // energy source, sum m dE vanishes (mirror pairs: the pair a-b' and its image b-a' cancel, the
-  // self-image pair does no work). Strain and momentum are those of the blend (the zone's z-momentum is not conserved
-  // either way).
+  // docs/method-notes.md 4: with the scheme's symmetric pair factor in every energy and axial
+  // momentum exchange and no energy source, sum m dE and sum m dU^z vanish (mirror pairs: the pair
+  // a-b' and its image b-a' cancel, the self-image pair does no work and has no axial force).
+  // Strain and radial momentum are those of the blend.
   for (const char *variant : kVariants)
     for (const char *energy : {" -csph_energy total", " -csph_energy internal", " -csph_energy dual"}) {
       double              s[2][4];
@@ -328,11 +329,16 @@ TEST_CASE("the axis zone conserves total energy per RHS with -csph_axis_energy e
       }
       INFO(variant << energy << ": energy imbalance blend " << std::fabs(s[0][2]) / s[0][3] << ", exchange "
                    << std::fabs(s[1][2]) / s[1][3]);
+      INFO("z-momentum imbalance blend " << std::fabs(s[0][0]) / s[0][1] << ", exchange "
+                                         << std::fabs(s[1][0]) / s[1][1]);
       CHECK(std::fabs(s[0][2]) / s[0][3] > 1e-6); // the talk's switch does not conserve
       CHECK(std::fabs(s[1][2]) / s[1][3] < 1e-13);
-      // momentum and strain are untouched by the option (bit for bit)
+      CHECK(std::fabs(s[0][0]) / s[0][1] > 1e-6);
+      CHECK(std::fabs(s[1][0]) / s[1][1] < 1e-13);
+      // radial momentum and strain are untouched by the option (bit for bit)
       REQUIRE(fz[0].size() == fz[1].size());
-      for (size_t k = 0; k < fz[0].size(); k++) CHECK(fz[0][k] == fz[1][k]);
+      for (size_t k = 1; k < fz[0].size(); k += 3) CHECK(fz[0][k] == fz[1][k]);
+      for (size_t k = 2; k < fz[0].size(); k += 3) CHECK(fz[0][k] == fz[1][k]);
     }
 }
 

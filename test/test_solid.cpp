@@ -367,3 +367,27 @@ TEST_CASE("two materials do not pull on each other: a tensile state separates at
     CsphSimDestroy(&sim);
   }
 }
+
+TEST_CASE("solids next to the axis: the zone conserves z-momentum and energy per RHS (exchange)", "[solid][axis]")
+{
+  for (const char *variant : kSolidVariants) {
+    CsphSim *sim = MakeSim(Solid("elastic_plastic") + variant +
+                           " -csph_geometry axisymmetric -csph_dx 0.02 -csph_domain 0,0.4,0,0.2 -csph_bc_ylo periodic"
+                           " -csph_bc_yhi periodic -csph_nbodies 1 -csph_body0_box 0,0.4,0,0.2 -csph_body0_rho 1"
+                           " -csph_body0_e 0.01");
+    REQUIRE(sim);
+    const CsphStateLayout &L = sim->P.layout;
+    SetStress(sim, [&L](long id, PetscReal *x, PetscReal *S) {
+      x[L.u] += 0.02 * Hash(id, 0);
+      x[L.u + 1] += 0.02 * Hash(id, 1) + 0.01; // a net z-momentum
+      x[L.eps] = 0.02 * Hash(id, 2);
+      for (int c = 0; c < CSPH_NSYM; c++) S[c] = 0.03 * Hash(id, 4 + c);
+    });
+    double rel[3];
+    SolidImbalance(sim, rel);
+    INFO(variant << ": z-momentum " << rel[1] << ", energy " << rel[2]);
+    CHECK(rel[1] < 1e-13);
+    CHECK(rel[2] < 1e-13);
+    CsphSimDestroy(&sim);
+  }
+}

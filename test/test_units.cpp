@@ -131,6 +131,11 @@ TEST_CASE("Mie-Grueneisen EOS: Hugoniot points, c^2 along an isentrope by finite
   CHECK(cc > 0);
   CsphMaterialEval(pm, 900, 0, &P, &c); // tension below the spall pressure: held at the cut-off
   CHECK(P == -1e9);
+  CHECK(c == 2600.0); // a held state's sound speed is c0
+  // a strong hot expansion (the perforation splash): held, admissible, c = c0 (the formula gives c^2 < 0)
+  CsphMaterialEval(pm, 276, 2.9e7, &P, &c);
+  CHECK(P == -1e9);
+  CHECK(c == 2600.0);
   CHECK(m.pmin[0] == -1e9);
   CHECK(m.shock_s[0] == Approx(1.52)); // the material's own Hugoniot slope for the two-shock impedance
   CsphMaterialsDestroy(&m);

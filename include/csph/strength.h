@@ -42,6 +42,10 @@ struct CsphStrength {
 
 PETSC_EXTERN PetscFunctionList CsphStrengthList;
 PETSC_EXTERN PetscErrorCode    CsphStrengthRegisterAll(void);
+/* Allocates zeroed data of the given size for s and installs the ops table (the model create
+   functions); CsphStrengthDestroyData frees data of one PetscMalloc'ed block */
+PETSC_EXTERN PetscErrorCode CsphStrengthCreateWith(CsphStrength *s, size_t datasize, const CsphStrengthOps *ops);
+PETSC_EXTERN PetscErrorCode CsphStrengthDestroyData(CsphStrength *s);
 /* The models (one file each in src/strength/): fill s->ops and allocate s->data */
 PETSC_EXTERN PetscErrorCode CsphStrengthCreate_None(CsphStrength *s);
 PETSC_EXTERN PetscErrorCode CsphStrengthCreate_Elastic(CsphStrength *s);

@@ -8,10 +8,12 @@
    fit says nothing there). The Hugoniot has a pole at eta = 1/s; beyond eta_max = 0.9/s (steel:
    rho = 3.1 rho0, far above any impact here) P_H continues along its tangent at eta_max, so P and c
    stay finite. The pressure is held at the cut-off -csph_material_<name>_pcut (a negative spall
-   pressure, default -rho0 c0^2/100) below it: a cap, not a failure, as for the Tait liquid, and
-   the Grueneisen term of c^2 takes the held pressure (the material no longer carries the tension
-   beyond it; with the unheld one c^2 turns negative in a strong hot expansion: the splash of the
-   perforation case at rho = 0.23 rho0, e = 3e7 J/kg). A state with c^2 <= 0 is inadmissible
+   pressure, default -rho0 c0^2/100) below it: a cap, not a failure, as for the Tait liquid. A
+   held state (a spalled, fragmenting material) has no stiffness of its own, and the formula is
+   meaningless there: it turns negative in a strong hot expansion and grows as 1/rho in a cold
+   one (the splash of the perforation case, rho = 0.04-0.23 rho0: c^2 < 0, or c = 3.7e5 m/s,
+   which cut the time step sevenfold); its c is c0, which keeps the contact impedance and the
+   step of the fragments at the material's own scale. A state with c^2 <= 0 is inadmissible
    (c = -1). The two-shock impedance
    takes the material's own s. */
 #include <csph/eos.h>
@@ -49,9 +51,9 @@ static void Eval(const CsphMaterial *m, PetscInt n, const PetscInt *idx, const P
     const PetscReal eta = 1.0 - d->rho0 / rho[i];
     PetscReal       PH, dPH, eH, deH;
     Reference(d, eta, &PH, &dPH, &eH, &deH);
-    const PetscReal p  = PetscMax(PH + G * (e[i] - eH), d->pcut);
-    const PetscReal c2 = (d->rho0 * (dPH - G * deH) + G * p) / (rho[i] * rho[i]);
-    P[i]               = p;
+    const PetscReal p  = PH + G * (e[i] - eH);
+    const PetscReal c2 = p > d->pcut ? (d->rho0 * (dPH - G * deH) + G * p) / (rho[i] * rho[i]) : d->c0 * d->c0;
+    P[i]               = PetscMax(p, d->pcut);
     c[i]               = c2 > 0 ? PetscSqrtReal(c2) : -1.0;
   }
 }

@@ -49,7 +49,7 @@ static void Sources(const CsphSourceCtx *ctx, PetscInt n, const CsphPart *pu, Pe
       const PetscReal *S = &ctx->X[p->src * L->bs + L->stress], Stt = -(S[CSPH_S_RR] + S[CSPH_S_ZZ]);
       const PetscReal  irho = ir / p->rho;
       f[L->u] += ((1.0 - w0) * (p->P - Stt) + w0 * (S[CSPH_S_RR] - Stt)) * irho;
-      f[L->u + 1] += w0 * S[CSPH_S_RZ] * irho;
+      f[L->u + 1] += wE * S[CSPH_S_RZ] * irho; /* with the exchange the zone's z-force is conservative: none */
       f[L->E] += wE * ((S[CSPH_S_RR] - p->P) * ur + S[CSPH_S_RZ] * p->u[1]) * irho;
       continue;
     }

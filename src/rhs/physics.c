@@ -85,8 +85,9 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
   {
     PetscInt ae = CSPH_AXIS_ENERGY_EXCHANGE;
     PetscCall(CsphOptionsChoice("-csph_axis_energy",
-                                "Energy terms of the pairs near the axis: blend (the talk's switch to parshikov2000) "
-                                "or exchange (the scheme's own symmetric factor: total energy conserved)",
+                                "Energy and axial-momentum terms of the pairs near the axis: blend (the talk's switch "
+                                "to parshikov2000) or exchange (the scheme's own symmetric factor: total energy and "
+                                "z-momentum conserved)",
                                 CsphAxisEnergyNames, &ae, NULL));
     ph->axis_energy = (CsphAxisEnergy)ae;
   }

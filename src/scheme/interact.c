@@ -58,11 +58,12 @@ static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal
 }
 
 /* K_a mixes the scheme's pair factor and the near-axis scheme with weight beta_a: c_a, c_b of the
-   strain and momentum terms. The energy terms use e_a, e_b: the same (-csph_axis_energy blend,
-   the talk's switch), or the scheme's own symmetric factor K(r_a, r_b) for every pair touching the
-   zone (exchange), so that m_a e_a/rho_a = m_b e_b/rho_b and the pair's energy exchange cancels in
-   the total (docs/method-notes.md 4); the work the blended forces do differently goes into e.
-   Away from the zone (beta_a = beta_b = 0) the two coincide. */
+   strain and radial momentum terms. The energy and the axial (z) momentum terms use e_a, e_b: the
+   same (-csph_axis_energy blend, the talk's switch), or the scheme's own symmetric factor
+   K(r_a, r_b) for every pair touching the zone (exchange), so that m_a e_a/rho_a = m_b e_b/rho_b
+   and the pair's energy and z-momentum exchanges cancel in the totals (docs/method-notes.md 4);
+   the radial force keeps the blend that balances the hoop term next to the axis, and the work
+   the forces do differently goes into e. Away from the zone (beta_a = beta_b = 0) they coincide. */
 static inline void PairFactors(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscReal gw, PetscReal *ca,
                                PetscReal *cb, PetscReal *ea, PetscReal *eb)
 {
@@ -142,7 +143,7 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, const PetscReal dx[CSP
   r.U = -CsphDot(b->u, e);
   Solve(ctx, a, b, a->rho, b->rho, &l, &r, &Ps, &Us);
   PairFactors(ctx, a, b, gw, &ca, &cb, &ea, &eb);
-  const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps;
+  const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps, za = ea / a->rho * Ps, zb = eb / b->rho * Ps;
   if (ctx->split) {
     const PetscReal Um = 0.5 * (l.U + r.U);
     PetscReal       wa, wb;
@@ -153,9 +154,9 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, const PetscReal dx[CSP
     fa->deps -= ca * (Us - l.U);
     fb->deps += cb * (Us - r.U);
   }
-  for (int k = 0; k < CSPH_DIM; k++) fa->du[k] -= ta * e[k];
+  for (int k = 0; k < CSPH_DIM; k++) fa->du[k] -= (k ? za : ta) * e[k];
   fa->dE += ea / a->rho * Ps * Us;
-  for (int k = 0; k < CSPH_DIM; k++) fb->du[k] += tb * e[k];
+  for (int k = 0; k < CSPH_DIM; k++) fb->du[k] += (k ? zb : tb) * e[k];
   fb->dE -= eb / b->rho * Ps * Us;
 }
 
@@ -352,20 +353,21 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
     }
     if (release && Ps <= 0) ShearContact(0.0, 0.0, vl, vr, tl, tr, ts, vs);
     else ShearContact(ctx->ss[i].Zs, ctx->ss[j].Zs, vl, vr, tl, tr, ts, vs);
-    const PetscReal Pw = Ps * Us - nn * CsphDot(ts, vs), ta = ca / a->rho, tb = cb / b->rho;
+    const PetscReal Pw = Ps * Us - nn * CsphDot(ts, vs), ta = ca / a->rho, tb = cb / b->rho, za = ea / a->rho,
+                    zb = eb / b->rho;
     for (int k = 0; k < CSPH_DIM; k++) {
       const PetscReal fk = Ps * n[k] - nn * ts[k];
-      fa->du[k] += ta * fk;
-      fb->du[k] -= tb * fk;
+      fa->du[k] += (k ? za : ta) * fk;
+      fb->du[k] -= (k ? zb : tb) * fk;
       us[k] = Us * n[k] / (nn * nn) + vs[k]; /* the contact velocity vector */
     }
     fa->dE += ea / a->rho * Pw;
     fb->dE -= eb / b->rho * Pw;
   } else {
-    const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps;
-    for (int k = 0; k < CSPH_DIM; k++) fa->du[k] += ta * n[k];
+    const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps, za = ea / a->rho * Ps, zb = eb / b->rho * Ps;
+    for (int k = 0; k < CSPH_DIM; k++) fa->du[k] += (k ? za : ta) * n[k];
     fa->dE += ea / a->rho * Ps * Us;
-    for (int k = 0; k < CSPH_DIM; k++) fb->du[k] -= tb * n[k];
+    for (int k = 0; k < CSPH_DIM; k++) fb->du[k] -= (k ? zb : tb) * n[k];
     fb->dE -= eb / b->rho * Ps * Us;
   }
   if (kgc) {

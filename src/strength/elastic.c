@@ -54,31 +54,15 @@ static PetscErrorCode SetFromOptionsPlastic(PetscOptionItems *PetscOptionsObject
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode Destroy(CsphStrength *s)
-{
-  PetscFunctionBegin;
-  PetscCall(PetscFree(s->data));
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode Create(CsphStrength *s, PetscBool plastic)
-{
-  PetscFunctionBegin;
-  PetscCall(PetscNew((Elastic **)&s->data));
-  s->ops.setfromoptions = plastic ? SetFromOptionsPlastic : SetFromOptionsElastic;
-  s->ops.nstress        = CSPH_NSYM;
-  s->ops.plastic        = plastic;
-  s->ops.moduli         = Moduli;
-  s->ops.temperature    = NULL;
-  s->ops.destroy        = Destroy;
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode CsphStrengthCreate_Elastic(CsphStrength *s)
 {
-  return Create(s, PETSC_FALSE);
+  static const CsphStrengthOps ops = {SetFromOptionsElastic,  CSPH_NSYM, PETSC_FALSE, Moduli, NULL,
+                                      CsphStrengthDestroyData};
+  return CsphStrengthCreateWith(s, sizeof(Elastic), &ops);
 }
 PetscErrorCode CsphStrengthCreate_ElasticPlastic(CsphStrength *s)
 {
-  return Create(s, PETSC_TRUE);
+  static const CsphStrengthOps ops = {SetFromOptionsPlastic,  CSPH_NSYM, PETSC_TRUE, Moduli, NULL,
+                                      CsphStrengthDestroyData};
+  return CsphStrengthCreateWith(s, sizeof(Elastic), &ops);
 }

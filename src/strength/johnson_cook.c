@@ -61,22 +61,9 @@ static PetscErrorCode SetFromOptions(PetscOptionItems *PetscOptionsObject, CsphS
   PetscFunctionReturn(0);
 }
 
-static PetscErrorCode Destroy(CsphStrength *s)
-{
-  PetscFunctionBegin;
-  PetscCall(PetscFree(s->data));
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode CsphStrengthCreate_JohnsonCook(CsphStrength *s)
 {
-  PetscFunctionBegin;
-  PetscCall(PetscNew((JohnsonCook **)&s->data));
-  s->ops.setfromoptions = SetFromOptions;
-  s->ops.nstress        = CSPH_NSYM;
-  s->ops.plastic        = PETSC_TRUE;
-  s->ops.moduli         = Moduli;
-  s->ops.temperature    = Temperature;
-  s->ops.destroy        = Destroy;
-  PetscFunctionReturn(0);
+  static const CsphStrengthOps ops = {SetFromOptions, CSPH_NSYM,   PETSC_TRUE,
+                                      Moduli,         Temperature, CsphStrengthDestroyData};
+  return CsphStrengthCreateWith(s, sizeof(JohnsonCook), &ops);
 }

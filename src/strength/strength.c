@@ -17,6 +17,21 @@ PetscErrorCode CsphStrengthRegisterAll(void)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode CsphStrengthCreateWith(CsphStrength *s, size_t datasize, const CsphStrengthOps *ops)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscCalloc(datasize, &s->data));
+  s->ops = *ops;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphStrengthDestroyData(CsphStrength *s)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(s->data));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode CsphMaterialsPlasticReturn(const CsphMaterials *mats, const CsphStateLayout *L, PetscInt n,
                                           PetscReal *st, const PetscInt *mat, const PetscReal *rho0, PetscReal dt)
 {
