@@ -118,3 +118,18 @@ add_test(NAME droplets_conservation COMMAND ${PY} ${SRC}/test/check_conservation
 add_test(NAME droplets_parshikov2000_drifts COMMAND ${PY} ${SRC}/test/check_conservation.py $<TARGET_FILE:csph_exe>
          ${SRC}/cases/tin_droplets.opts ${CMAKE_BINARY_DIR}/test-output/droplets_p2000 1 1e-7 --expect-drift -csph_dx 5e-5
          -csph_t_end 3e-6 -csph_scheme parshikov2000)
+
+# solids keep the parallel guarantees (issue 12): the Taylor bar (Johnson-Cook, a wall, the axis)
+# at a coarse size is bit-identical on 1, 2 and 3 ranks and after a restart on 2 and 3 ranks
+add_test(NAME ranks_taylor COMMAND ${SRC}/test/check_ranks.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/taylor_4340.opts
+         ${CMAKE_BINARY_DIR}/test-output/ranks_taylor 1 2 3 -- -csph_dx 5e-4 -csph_t_end 4e-6)
+add_test(NAME restart_taylor COMMAND ${SRC}/test/check_restart.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/taylor_4340.opts
+         ${CMAKE_BINARY_DIR}/test-output/restart_taylor 4e-6 0 -csph_dx 5e-4)
+set_tests_properties(ranks_taylor restart_taylor PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+
+# thin-plate perforation (issue 13), reduced (dx 0.2 mm, H = 3.28 mm, to 8 us): the ball's velocity
+# drop between eq. 18 (the plug rho S H taking U/2) and twice it (the plug carried at the ball's
+# speed): measured 1.52 times eq. 18 at 0.2 mm, 1.30 at 0.1 mm; stable at 3.46 km/s with the total
+# energy kept to 1e-12 (measured 2e-15)
+add_test(NAME perforation_dU COMMAND ${PY} ${SRC}/scripts/perforation --exe $<TARGET_FILE:csph_exe> --H 3.28e-3 --dx 2e-4
+         --no-picture --check 1.0,2.0 --out ${CMAKE_BINARY_DIR}/test-output/perforation)

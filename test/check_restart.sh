@@ -23,7 +23,8 @@ a = h5py.File(f"{out}/full/{last}")
 ok = True
 for d in ["half", "half3"]:
     b = h5py.File(f"{out}/{d}/{last}")
-    diff = max(float(np.max(np.abs(a[k][:] - b[k][:]))) for k in ["position", "velocity", "density", "pressure", "internal_energy", "h", "id"])
+    keys = ["position", "velocity", "density", "pressure", "internal_energy", "h", "id"] + [k for k in ("stress", "plastic_strain") if k in a]
+    diff = max(float(np.max(np.abs(a[k][:] - b[k][:]))) for k in keys)
     tol = 0.0 if d == "half" else tol3
     same_t = abs(a.attrs["time"] - b.attrs["time"]) <= 1e-15 and (tol > 0 or a.attrs["step"] == b.attrs["step"])
     n_full, n_rest = len(glob.glob(f"{out}/full/snap_*.h5")), len(glob.glob(f"{out}/{d}/snap_*.h5"))

@@ -322,7 +322,7 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
     CsphSymMult(Lab, e, m);
     for (int k = 0; k < CSPH_DIM; k++) n[k] = -m[k];
   }
-  /* solids: the normal stress joins the pressure of each side (unreconstructed: first order in S) */
+  /* solids: the normal stress joins the pressure of each side (reconstructed above with MUSCL) */
   PetscReal nn = 1.0, nh[CSPH_DIM] = {0}, tl[CSPH_DIM], tr[CSPH_DIM], ts[CSPH_DIM], vs[CSPH_DIM], us[CSPH_DIM];
   if (solid) {
     PetscReal snl, snr;
