@@ -57,13 +57,19 @@ TEST_CASE("solids: the state carries stress and plastic strain only when a mater
   CsphSimDestroy(&sim);
 }
 
+// a 0.4 x 0.2 body filling its domain, periodic along y, with the x sides given (r-z: the axis at r = 0)
+static std::string FilledBox(const char *geom, const char *xsides, const char *rho)
+{
+  return std::string(" -csph_geometry ") + geom + " -csph_dx 0.02 -csph_domain 0,0.4,0,0.2" + xsides +
+         " -csph_bc_ylo periodic -csph_bc_yhi periodic -csph_nbodies 1 -csph_body0_box 0,0.4,0,0.2 -csph_body0_rho " +
+         rho + " -csph_body0_e 0.01";
+}
+
 TEST_CASE("a uniformly stressed solid at rest stays at rest (periodic box, every variant)", "[solid][uniform]")
 {
   for (const char *variant : kSolidVariants) {
     CsphSim *sim = MakeSim(Solid("elastic") + variant +
-                           " -csph_geometry planar -csph_dx 0.02 -csph_domain 0,0.4,0,0.2 -csph_bc_xlo periodic"
-                           " -csph_bc_xhi periodic -csph_bc_ylo periodic -csph_bc_yhi periodic -csph_nbodies 1"
-                           " -csph_body0_box 0,0.4,0,0.2 -csph_body0_rho 1.05 -csph_body0_e 0.01");
+                           FilledBox("planar", " -csph_bc_xlo periodic -csph_bc_xhi periodic", "1.05"));
     REQUIRE(sim);
     SetStress(sim, [](long, PetscReal *, PetscReal *S) {
       S[0] = 0.03;
@@ -371,10 +377,7 @@ TEST_CASE("two materials do not pull on each other: a tensile state separates at
 TEST_CASE("solids next to the axis: the zone conserves z-momentum and energy per RHS (exchange)", "[solid][axis]")
 {
   for (const char *variant : kSolidVariants) {
-    CsphSim *sim = MakeSim(Solid("elastic_plastic") + variant +
-                           " -csph_geometry axisymmetric -csph_dx 0.02 -csph_domain 0,0.4,0,0.2 -csph_bc_ylo periodic"
-                           " -csph_bc_yhi periodic -csph_nbodies 1 -csph_body0_box 0,0.4,0,0.2 -csph_body0_rho 1"
-                           " -csph_body0_e 0.01");
+    CsphSim *sim = MakeSim(Solid("elastic_plastic") + variant + FilledBox("axisymmetric", "", "1"));
     REQUIRE(sim);
     const CsphStateLayout &L = sim->P.layout;
     SetStress(sim, [&L](long id, PetscReal *x, PetscReal *S) {

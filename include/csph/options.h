@@ -51,6 +51,9 @@ PETSC_EXTERN PetscErrorCode CsphOptionsRegistry_Private(PetscOptionItems *, cons
 /* Adds a type to a registry (a PetscFunctionList freed at PetscFinalize). */
 PETSC_EXTERN PetscErrorCode CsphRegistryAdd(PetscFunctionList *list, const char *name, void (*fn)(void));
 #define CsphRegister(list, name, fn) CsphRegistryAdd(list, name, (void (*)(void))(fn))
+/* For the create function of a registered type with an ops table and private data (EOS, strength
+   model): zeroed data of datasize bytes in *data, and *ops = *from (opsbytes long) */
+PETSC_EXTERN PetscErrorCode CsphCreateWith(void **data, size_t datasize, void *ops, const void *from, size_t opsbytes);
 /* A creator fills the object it is given (a CsphKernel, CsphRiemann, ...) */
 typedef PetscErrorCode (*CsphCreateFn)(void *obj);
 /* Finds `name` in `list` (a one-line error naming opt and the choices otherwise) and calls its

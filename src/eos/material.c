@@ -25,10 +25,7 @@ PetscErrorCode CsphEOSDestroyData(CsphMaterial *m)
 
 PetscErrorCode CsphEOSCreateWith(CsphMaterial *m, size_t datasize, const CsphEOSOps *ops)
 {
-  PetscFunctionBegin;
-  PetscCall(PetscCalloc(datasize, &m->data));
-  m->ops = *ops;
-  PetscFunctionReturn(0);
+  return CsphCreateWith(&m->data, datasize, &m->ops, ops, sizeof(*ops));
 }
 
 PetscErrorCode CsphMaterialOptionReal(PetscOptionItems *PetscOptionsObject, const CsphMaterial *m, const char *key,

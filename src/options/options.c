@@ -406,3 +406,11 @@ int CsphOptionsFilesCheck(int argc, char **argv, char *msg, size_t len)
   }
   return 0;
 }
+
+PetscErrorCode CsphCreateWith(void **data, size_t datasize, void *ops, const void *from, size_t opsbytes)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscCalloc(datasize, data));
+  PetscCall(PetscMemcpy(ops, from, opsbytes));
+  PetscFunctionReturn(0);
+}

@@ -260,7 +260,7 @@ static void StressRates(CsphRHS *r, const PetscReal *X, PetscReal *F)
     const PetscReal  hoop = r->ph->geom->axis ? x[L->u] / r->ps[k].r : 0.0;
     CsphStressRate(r->view.G[i], &x[L->stress], r->sacc[k].gu, hoop, &F[i * L->bs + L->stress]);
 #else
-    (void)X, (void)F, (void)L; /* 3-D strength: refused at set-up (CsphMaterialsPlasticReturn) */
+    (void)X, (void)F, (void)L; /* 3-D strength: refused at set-up (CsphSimSetFromOptions) */
 #endif
   }
 }

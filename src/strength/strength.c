@@ -19,10 +19,7 @@ PetscErrorCode CsphStrengthRegisterAll(void)
 
 PetscErrorCode CsphStrengthCreateWith(CsphStrength *s, size_t datasize, const CsphStrengthOps *ops)
 {
-  PetscFunctionBegin;
-  PetscCall(PetscCalloc(datasize, &s->data));
-  s->ops = *ops;
-  PetscFunctionReturn(0);
+  return CsphCreateWith(&s->data, datasize, &s->ops, ops, sizeof(*ops));
 }
 
 PetscErrorCode CsphStrengthDestroyData(CsphStrength *s)
