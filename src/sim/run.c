@@ -142,20 +142,26 @@ static PetscErrorCode Step(CsphSim *sim, Vec X, PetscInt n, PetscBool *ok, CsphF
     PetscCall(TSSolve(ti->ts, X));
     PetscCall(TSGetConvergedReason(ti->ts, &reason));
     if (!rhs->fail.set && reason >= 0) {
-      CsphConstants k;
-      PetscReal     t1;
-      PetscCall(CsphParticlesGetConstants(&sim->P, &k));
-      PetscCall(TSGetTime(ti->ts, &t1));
+      CsphConstants   k;
+      const PetscReal t0 = L->t;
       PetscCall(VecGetArray(X, &x));
       CsphStateDualSync(&sim->P.layout, n, x);
-      PetscCall(CsphMaterialsPlasticReturn(&sim->ph.mats, &sim->P.layout, n, x, k.mat, k.rho0, t1 - L->t));
       PetscCall(VecRestoreArray(X, &x));
       PetscCall(TSGetTime(ti->ts, &L->t));
       PetscCall(TSGetStepNumber(ti->ts, &L->step));
       PetscCall(TSGetTimeStep(ti->ts, &L->dt_next));
+      PetscCall(CsphParticlesGetConstants(&sim->P, &k));
       PetscCall(VecGetArrayRead(X, &xr));
       PetscCall(CsphStepCheck(ti, &dctx, &sim->dom, n, xr, &k, L->t));
       PetscCall(VecRestoreArrayRead(X, &xr));
+      /* the plastic return, with the density and energy the check derived (the deviator enters
+         neither them nor c, so the check's verdict holds for the returned state) */
+      if (ti->check != CSPH_CHECK_BAD) {
+        PetscCall(VecGetArray(X, &x));
+        PetscCall(
+          CsphMaterialsPlasticReturn(&sim->ph.mats, &sim->P.layout, n, x, k.mat, ti->view.rho, ti->view.e, L->t - t0));
+        PetscCall(VecRestoreArray(X, &x));
+      }
       PetscCall(CsphParticlesRestoreConstants(&sim->P, &k));
       /* an admissible state whose CFL step is too small ends this step and fails the next */
       if (ti->check != CSPH_CHECK_BAD) {

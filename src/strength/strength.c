@@ -30,7 +30,8 @@ PetscErrorCode CsphStrengthDestroyData(CsphStrength *s)
 }
 
 PetscErrorCode CsphMaterialsPlasticReturn(const CsphMaterials *mats, const CsphStateLayout *L, PetscInt n,
-                                          PetscReal *st, const PetscInt *mat, const PetscReal *rho0, PetscReal dt)
+                                          PetscReal *st, const PetscInt *mat, const PetscReal *rho, const PetscReal *e,
+                                          PetscReal dt)
 {
   PetscFunctionBegin;
   if (L->nstress <= 0) PetscFunctionReturn(0);
@@ -39,8 +40,7 @@ PetscErrorCode CsphMaterialsPlasticReturn(const CsphMaterials *mats, const CsphS
     const CsphStrength *s = &mats->strength[mat[i]];
     PetscReal          *x = &st[i * L->bs];
     if (!s->ops.moduli) continue;
-    CsphStrengthState q = {rho0[i] * PetscExpReal(-x[L->eps]), CsphStateInternal(L, x, CsphStateKinetic(L, x)),
-                           L->plastic >= 0 ? x[L->plastic] : 0.0, 0.0};
+    CsphStrengthState q = {rho[i], e[i], L->plastic >= 0 ? x[L->plastic] : 0.0, 0.0};
     PetscReal         G, Y;
     s->ops.moduli(s, &q, &G, &Y);
     /* a rate-dependent yield: the rate of the plastic strain this step's return would make at the
