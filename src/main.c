@@ -1,7 +1,9 @@
 /* csph: axisymmetric contact SPH. Usage: mpirun -n N csph -options_file cases/NAME.opts */
 #include <csph/sim.h>
+#include <string.h>
+#include <unistd.h>
 
-static const char help[] = "csph: contact SPH for axisymmetric (r-z) and planar flows.\n"
+static const char help[] = "csph: contact SPH for axisymmetric (r-z), planar and 3-D Cartesian flows.\n"
                            "Usage: mpirun -n N csph -options_file cases/NAME.opts [-csph_* options] [-ts_* options]\n";
 
 static PetscErrorCode Main(int *code)
@@ -30,6 +32,24 @@ static PetscErrorCode Main(int *code)
   PetscFunctionReturn(0);
 }
 
+/* One command for both builds: a geometry of the other dimension (cartesian3d in csph, planar or
+   axisymmetric in csph3d) re-executes this process as its sibling binary from the same folder,
+   before MPI starts, with the same arguments (every rank does the same, so mpirun sees one job). */
+static void RunSibling(char **argv, const char *geom)
+{
+  const int other = CSPH_DIM == 2 ? !strcmp(geom, "cartesian3d")
+                                  : (!strcmp(geom, "planar") || !strcmp(geom, "axisymmetric"));
+  char      path[4096];
+  ssize_t   n = readlink("/proc/self/exe", path, sizeof(path) - 16);
+  if (!other || n <= 0) return;
+  path[n]     = 0;
+  char *slash = strrchr(path, '/');
+  if (!slash) return;
+  strcpy(slash + 1, CSPH_DIM == 2 ? "csph3d" : "csph");
+  if (access(path, X_OK)) return; /* not built: the geometry option's error lists this build's choices */
+  execv(path, argv);
+}
+
 int main(int argc, char **argv)
 {
   PetscErrorCode ierr;
@@ -37,13 +57,12 @@ int main(int argc, char **argv)
 
   /* a missing or malformed options file is a user error: checked before PETSc reads it */
   {
-    char        msg[512] = "";
-    int         bad      = 0;
+    char        msg[512] = "", geom[64] = "";
+    int         bad = CsphOptionsFilesCheck(argc, argv, msg, sizeof(msg), geom, sizeof(geom));
     PetscMPIInt rank;
+    if (!bad) RunSibling(argv, geom);
     MPI_Init(&argc, &argv);
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    if (rank == 0) bad = CsphOptionsFilesCheck(argc, argv, msg, sizeof(msg));
-    MPI_Bcast(&bad, 1, MPI_INT, 0, MPI_COMM_WORLD);
     if (bad) {
       if (rank == 0) fprintf(stderr, "csph: error: %s\n", msg);
       MPI_Finalize();

@@ -4,6 +4,12 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_executable(csph_tests test_main.cpp test_kernel.cpp test_riemann.cpp test_scheme.cpp test_gradient.cpp test_units.cpp test_neighbours.cpp test_solid.cpp)
 target_link_libraries(csph_tests PRIVATE csph Catch2::Catch2 MPI::MPI_CXX)
 
+# the 3-D build's own unit and scheme tests (test_3d.cpp), linked with the csph3d library
+if(TARGET csph3d)
+  add_executable(csph_tests3d test_main.cpp test_3d.cpp)
+  target_link_libraries(csph_tests3d PRIVATE csph3d Catch2::Catch2 MPI::MPI_CXX)
+endif()
+
 set(MPIRUN_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 set(PY /usr/bin/python3)
 set(SRC ${CMAKE_SOURCE_DIR})
@@ -13,6 +19,11 @@ add_test(NAME unit COMMAND csph_tests)
 add_test(NAME unit_mpi2 COMMAND mpiexec -n 2 $<TARGET_FILE:csph_tests> "[uniform],[conservation],[gradient],[neighbours],[solid]")
 add_test(NAME unit_mpi3 COMMAND mpiexec -n 3 $<TARGET_FILE:csph_tests> "[uniform],[conservation],[gradient],[neighbours],[solid]")
 set_tests_properties(unit unit_mpi2 unit_mpi3 PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+if(TARGET csph3d)
+  add_test(NAME unit3d COMMAND csph_tests3d)
+  add_test(NAME unit3d_mpi3 COMMAND mpiexec -n 3 $<TARGET_FILE:csph_tests3d>)
+  set_tests_properties(unit3d unit3d_mpi3 PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+endif()
 
 # cases: run, then check the L1 error against the exact / reference solution
 foreach(case sod_planar sod_cylindrical)
@@ -42,9 +53,38 @@ add_test(NAME order_acoustic_wave COMMAND ${PY} ${SRC}/test/check_order.py $<TAR
 add_test(NAME disk_in_gas COMMAND ${SRC}/test/check_disk.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/disk_in_gas.opts ${CMAKE_BINARY_DIR}/test-output/disk)
 set_tests_properties(disk_in_gas PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 
-# the 3-D build of the same sources
+# the 3-D build of the same sources (issue 14)
 if(CSPH_BUILD_3D)
   add_test(NAME uniform_3d COMMAND ${PY} ${SRC}/test/check_3d.py $<TARGET_FILE:csph3d_exe> ${CMAKE_BINARY_DIR}/test-output/uniform3d)
+  # the quarter Taylor bar (JC, symmetry planes, wall), coarse: bit-identical on 1, 2, 3 ranks and
+  # after a restart; csph itself starts csph3d for -csph_geometry cartesian3d
+  add_test(NAME ranks_taylor3d COMMAND ${SRC}/test/check_ranks.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/taylor_4340_3d.opts
+           ${CMAKE_BINARY_DIR}/test-output/ranks_taylor3d 1 2 3 -- -csph_dx 5.08e-4 -csph_t_end 2e-6)
+  add_test(NAME restart_taylor3d COMMAND ${SRC}/test/check_restart.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/taylor_4340_3d.opts
+           ${CMAKE_BINARY_DIR}/test-output/restart_taylor3d 2e-6 0 -csph_dx 5.08e-4)
+  # a 3-D Sod strip against the exact solution (bound and measurements in test/check_error.py)
+  add_test(NAME run_sod_3d COMMAND mpiexec -n 2 $<TARGET_FILE:csph_exe> -options_file ${SRC}/cases/sod_planar.opts
+           -csph_name sod_3d -csph_geometry cartesian3d -csph_dx 0.01 -csph_domain 0,1,0,0.06,0,0.06 -csph_bc_zlo periodic
+           -csph_bc_zhi periodic -csph_body0_box 0,0.5,0,0.06,0,0.06 -csph_body1_box 0.5,1,0,0.06,0,0.06
+           -csph_output ${CMAKE_BINARY_DIR}/test-output/sod_3d -csph_progress 0)
+  set_tests_properties(run_sod_3d PROPERTIES ENVIRONMENT "${MPIRUN_ENV}" FIXTURES_SETUP sod_3d)
+  add_test(NAME error_sod_3d COMMAND ${PY} ${SRC}/test/check_error.py ${CMAKE_BINARY_DIR}/test-output/sod_3d)
+  set_tests_properties(error_sod_3d PROPERTIES FIXTURES_REQUIRED sod_3d)
+  # two symmetry planes make a quarter of the bar the whole bar, to round-off
+  add_test(NAME symmetry_taylor3d COMMAND ${PY} ${SRC}/test/check_symmetry.py $<TARGET_FILE:csph_exe>
+           ${SRC}/cases/taylor_4340_3d.opts ${CMAKE_BINARY_DIR}/test-output/symmetry_taylor3d)
+  set_tests_properties(ranks_taylor3d restart_taylor3d PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+  # ParaView opens the 3-D output (XYZ geometry, six stress components) with every field
+  add_test(NAME paraview_taylor3d COMMAND pvpython ${SRC}/test/pv_check.py
+           ${CMAKE_BINARY_DIR}/test-output/restart_taylor3d/full/taylor_4340_3d.xmf 11
+           stress,von_mises,plastic_strain,temperature 3)
+  set_tests_properties(paraview_taylor3d PROPERTIES DEPENDS restart_taylor3d)
+  # 3-D elastic waves: a standing mode along x in a periodic box 1 x 0.1 x 0.1 at 50 particles per
+  # wavelength, longitudinal and shear speed within 0.5 % (measured -0.03 %, -0.08 %)
+  add_test(NAME elastic_wave_speeds_3d COMMAND ${PY} ${SRC}/test/check_wave.py $<TARGET_FILE:csph3d_exe>
+           ${SRC}/cases/elastic_wave.opts ${CMAKE_BINARY_DIR}/test-output/elastic_wave3d 0.005 -csph_geometry cartesian3d
+           -csph_domain 0,1,0,0.1,0,0.1 -csph_bc_zlo periodic -csph_bc_zhi periodic -csph_body0_box 0,1,0,0.1,0,0.1
+           -csph_dx 0.02)
 endif()
 
 # ParaView opens the output with every field and time

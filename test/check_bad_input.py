@@ -162,6 +162,8 @@ rows += [
     (["-csph_material_gas_strength", "steel"], "-csph_material_gas_strength", 1, True),
     (["-csph_body0_material", "steel"], "-csph_body0_material", 1, True),
     (["-csph_body1_box", "0.4,1,0,0.02"], "-csph_body1", 1, True),        # overlapping bodies
+    (["-csph_body0_shape", "cylinder"], "-csph_body0_shape", 1, True),    # a 3-D shape in the 2-D build
+    (["-csph_bc_ylo", "symmetry"], "-csph_bc_ylo", 1, True),              # one side periodic, the other not
     (["-csph_output", os.path.join(src, "README.md", "x")], "-csph_output", 1, True),
     # collective errors print once on several ranks
     (["-csph_dx", "inf"], "-csph_dx", 2, True),

@@ -25,6 +25,11 @@ BOUNDS = {  # (case, variant): (measured L1(rho) at the committed resolution, bo
     ("sod_cylindrical", "default"): (1.872e-3, 2.62e-3),
     ("sod_planar", "first-order"): (1.274e-2, 1.47e-2),
     ("sod_cylindrical", "first-order"): (1.372e-2, 1.58e-2),
+    # the 3-D Sod strip (issue 14: csph3d, dx = 0.01, a periodic 6 x 6-particle cross-section):
+    # 9.36e-3 at dx = 0.01 and 8.92e-3 at 0.005; the lattice instability behind the contact
+    # (velocity noise +-0.2 between x = 0.55 and 0.68 at 0.005) is stronger than in 2-D. Bound:
+    # the measured value plus 15 %, as above
+    ("sod_3d", "default"): (9.358e-3, 1.08e-2),
 }
 
 out = sys.argv[1]

@@ -16,15 +16,20 @@ set -- "${ranks[@]}"
 import sys, numpy as np
 out, ns = sys.argv[1], sys.argv[2:]
 tabs = [np.genfromtxt(f"{out}/n{n}/diagnostics.csv", delimiter=",", skip_header=3) for n in ns]
+cols = [l for l in open(f"{out}/n{ns[0]}/diagnostics.csv") if not l.startswith("#")][0].strip().split(",")
 ref = tabs[0]
 worst = 0.0
 for n, t in zip(ns[1:], tabs[1:]):
     if t.shape != ref.shape:
         print(f"ranks {ns[0]} vs {n}: different number of steps {ref.shape[0]} vs {t.shape[0]}"); sys.exit(1)
-    for col, name in [(3, "mass"), (5, "momentum_y"), (6, "energy"), (1, "t")]:
+    E = cols.index("energy")
+    for name in ["mass", "momentum_y", "momentum_z", "energy", "t"]:
+        if name not in cols:
+            continue  # 2-D: no momentum_z
+        col = cols.index(name)
         scale = max(np.max(np.abs(ref[:, col])), 1e-300)
-        if name == "momentum_y":
-            scale = np.sqrt(2 * ref[0, 3] * ref[0, 6])
+        if name.startswith("momentum"):
+            scale = np.sqrt(2 * ref[0, 3] * abs(ref[0, E]))
         d = np.max(np.abs(t[:, col] - ref[:, col])) / scale
         worst = max(worst, d)
         print(f"ranks {ns[0]} vs {n}: max relative difference of {name}: {d:.2e}")
@@ -34,7 +39,7 @@ a = h5py.File(f"{out}/n{ns[0]}/{last}")
 bit = True
 for n in ns[1:]:
     b = h5py.File(f"{out}/n{n}/{last}")
-    d = max(float(np.max(np.abs(a[k][:] - b[k][:]))) for k in ["position", "velocity", "density", "pressure", "internal_energy", "h"])
+    d = max(float(np.max(np.abs(a[k][:] - b[k][:]))) for k in ["position", "velocity", "density", "pressure", "internal_energy", "h"] + [k for k in ("stress", "plastic_strain") if k in a])
     print(f"ranks {ns[0]} vs {n}: largest difference of any particle field in {last}: {d:.3e}")
     bit = bit and d == 0.0
 sys.exit(0 if worst < 1e-12 and bit else 1)

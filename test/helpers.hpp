@@ -2,6 +2,8 @@
 #pragma once
 #include <catch2/catch.hpp>
 #include <csph/sim.h>
+#include <csph/stress.h>
+#include <cmath>
 #include <vector>
 #include <string>
 
@@ -85,4 +87,46 @@ inline double Hash(long id, int k)
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   z ^= z >> 31;
   return 2.0 * (double)(z >> 11) / 9007199254740992.0 - 1.0;
+}
+
+// A Mie-Grueneisen solid in nondimensional units (rho0 = c0 = 1, G = 0.5), of the given strength
+// model (elastic_plastic: Y = 0.05)
+inline std::string SolidOptions(const char *strength)
+{
+  return std::string(" -csph_materials solid -csph_material_solid_eos miegruneisen -csph_material_solid_rho0 1"
+                     " -csph_material_solid_c0 1 -csph_material_solid_s 1.5 -csph_material_solid_Gamma0 2"
+                     " -csph_material_solid_strength ") +
+         strength + " -csph_material_solid_shear_modulus 0.5 -csph_progress 0" +
+         (std::string(strength) == "elastic_plastic" ? " -csph_material_solid_yield 0.05" : "");
+}
+
+// Integrates the Jaumann rate dS/dt of a fixed velocity gradient g (no hoop rate) over time T in
+// n classical RK4 steps
+inline void StressRK4(double G, double S[CSPH_NSYM], const double g[CSPH_DIM * CSPH_DIM], double T, int n)
+{
+  const double dt = T / n;
+  for (int s = 0; s < n; s++) {
+    double k1[CSPH_NSYM], k2[CSPH_NSYM], k3[CSPH_NSYM], k4[CSPH_NSYM], t[CSPH_NSYM];
+    CsphStressRate(G, S, g, 0.0, k1);
+    for (int c = 0; c < CSPH_NSYM; c++) t[c] = S[c] + 0.5 * dt * k1[c];
+    CsphStressRate(G, t, g, 0.0, k2);
+    for (int c = 0; c < CSPH_NSYM; c++) t[c] = S[c] + 0.5 * dt * k2[c];
+    CsphStressRate(G, t, g, 0.0, k3);
+    for (int c = 0; c < CSPH_NSYM; c++) t[c] = S[c] + dt * k3[c];
+    CsphStressRate(G, t, g, 0.0, k4);
+    for (int c = 0; c < CSPH_NSYM; c++) S[c] += dt / 6 * (k1[c] + 2 * k2[c] + 2 * k3[c] + k4[c]);
+  }
+}
+
+// Largest |rate| of everything but the position (velocity, strain, energy, stress), times h, over
+// all ranks: round-off when a state is exactly in equilibrium
+inline double MaxRateTimesH(CsphSim *sim)
+{
+  auto                   f   = Rhs(sim);
+  const CsphStateLayout &L   = sim->P.layout;
+  double                 big = 0;
+  for (PetscInt i = 0; i < NOwn(sim); i++)
+    for (PetscInt c = L.u; c < L.bs; c++) big = std::fmax(big, std::fabs(f[i * L.bs + c]) * Rec(sim, i).h);
+  MPI_Allreduce(MPI_IN_PLACE, &big, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  return big;
 }

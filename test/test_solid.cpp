@@ -7,11 +7,7 @@
 // a Mie-Grueneisen solid in nondimensional units (rho0 = c0 = 1), elastic or elastic-plastic
 static std::string Solid(const char *strength)
 {
-  return std::string(" -csph_materials solid -csph_material_solid_eos miegruneisen -csph_material_solid_rho0 1"
-                     " -csph_material_solid_c0 1 -csph_material_solid_s 1.5 -csph_material_solid_Gamma0 2"
-                     " -csph_material_solid_strength ") +
-         strength + " -csph_material_solid_shear_modulus 0.5 -csph_progress 0" +
-         (std::string(strength) == "elastic_plastic" ? " -csph_material_solid_yield 0.05" : "");
+  return SolidOptions(strength);
 }
 
 static const char *kSolidVariants[] = {
@@ -27,16 +23,9 @@ template <class F> static void SetStress(CsphSim *sim, F S)
   RestoreState(sim, s);
 }
 
-// largest |rate| of velocity, strain, energy and stress, the stress rate scaled by h/(G scale)
 static double MaxRate(CsphSim *sim)
 {
-  auto                   f   = Rhs(sim);
-  const CsphStateLayout &L   = sim->P.layout;
-  double                 big = 0;
-  for (PetscInt i = 0; i < NOwn(sim); i++)
-    for (PetscInt c = L.u; c < L.bs; c++) big = std::fmax(big, std::fabs(f[i * L.bs + c]) * Rec(sim, i).h);
-  MPI_Allreduce(MPI_IN_PLACE, &big, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
-  return big;
+  return MaxRateTimesH(sim);
 }
 
 TEST_CASE("solids: the state carries stress and plastic strain only when a material has strength", "[solid][units]")

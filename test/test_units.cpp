@@ -148,19 +148,7 @@ TEST_CASE("deviatoric stress: Jaumann rotation of a rigidly spinning stressed bo
   // R(t) = [[cos, sin], [-sin, cos]](Om t); the Jaumann rate must give S(t) = R S0 R^T (RK4, dt small)
   const double Om = 3.0, G = 2.0, g[4] = {0, Om, -Om, 0}, T = M_PI / (3 * Om);
   double       S[3] = {1.0, 0.4, -0.3}, S0[3] = {1.0, 0.4, -0.3};
-  const int    n  = 2000;
-  const double dt = T / n;
-  for (int k = 0; k < n; k++) {
-    double k1[3], k2[3], k3[3], k4[3], t[3];
-    CsphStressRate(G, S, g, 0.0, k1);
-    for (int c = 0; c < 3; c++) t[c] = S[c] + 0.5 * dt * k1[c];
-    CsphStressRate(G, t, g, 0.0, k2);
-    for (int c = 0; c < 3; c++) t[c] = S[c] + 0.5 * dt * k2[c];
-    CsphStressRate(G, t, g, 0.0, k3);
-    for (int c = 0; c < 3; c++) t[c] = S[c] + dt * k3[c];
-    CsphStressRate(G, t, g, 0.0, k4);
-    for (int c = 0; c < 3; c++) S[c] += dt / 6 * (k1[c] + 2 * k2[c] + 2 * k3[c] + k4[c]);
-  }
+  StressRK4(G, S, g, T, 2000);
   const double cs = std::cos(Om * T), sn = std::sin(Om * T);
   const double R[2][2] = {{cs, sn}, {-sn, cs}}, M[2][2] = {{S0[0], S0[1]}, {S0[1], S0[2]}};
   double       E[2][2] = {{0, 0}, {0, 0}};

@@ -10,13 +10,17 @@ extern "C" {
 #endif
 
 /* wall: a rigid free-slip wall (mirror ghosts); noslip: a rigid wall that also stops the tangential
-   motion (ghosts with the whole velocity reversed: the shear contact then has U_t* = 0) */
+   motion (ghosts with the whole velocity reversed: the shear contact then has U_t* = 0);
+   symmetry: the mirror of a wall that also carries tension, as the axis does (a plane of
+   symmetry of the body: a quarter of a 3-D bar is the whole bar only if its halves may pull on
+   each other across the plane; a wall lets a solid leave it instead) */
 typedef enum {
   CSPH_BC_NONE     = 0,
   CSPH_BC_WALL     = 1,
   CSPH_BC_PERIODIC = 2,
   CSPH_BC_AXIS     = 3,
-  CSPH_BC_NOSLIP   = 4
+  CSPH_BC_NOSLIP   = 4,
+  CSPH_BC_SYMMETRY = 5
 } CsphBCType;
 PETSC_EXTERN const char *CsphBCNames[];
 
@@ -33,7 +37,8 @@ static inline PetscBool CsphDomainPeriodic(const CsphDomain *d, PetscInt dim)
 static inline PetscBool CsphDomainMirror(const CsphDomain *d, PetscInt dim, PetscInt side)
 {
   const CsphBCType b = d->bc[dim][side];
-  return (b == CSPH_BC_WALL || b == CSPH_BC_AXIS || b == CSPH_BC_NOSLIP) ? PETSC_TRUE : PETSC_FALSE;
+  return (b == CSPH_BC_WALL || b == CSPH_BC_AXIS || b == CSPH_BC_NOSLIP || b == CSPH_BC_SYMMETRY) ? PETSC_TRUE
+                                                                                                  : PETSC_FALSE;
 }
 
 /* -csph_domain and -csph_bc_*; the axis side comes from the geometry */

@@ -20,6 +20,12 @@ typedef struct {
   PetscReal hlarge;
   PetscInt  nlarge, cap_large;
   PetscInt *large; /* their sorted positions, ascending */
+  /* the pairs within the support, in walk order, found once per RHS (CsphCellListPairs) and
+     read by every pass: the candidate test over the cells (in 3-D about seven candidates per
+     pair) is paid once, on a compact copy of the positions, instead of in each pass */
+  PetscInt   npair, cap_pair, cap_pt;
+  PetscInt  *pair; /* 2 npair sorted record indices (i, j) */
+  PetscReal *pt;   /* work: x and h of each sorted record, and 1 for a ghost */
 } CsphCellList;
 
 /* Bins n points (x[i*stride + d]) into cells of side `size` on a grid anchored at the origin,

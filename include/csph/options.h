@@ -66,8 +66,9 @@ PETSC_EXTERN PetscErrorCode CsphRegistryFind(MPI_Comm comm, PetscFunctionList li
 /* Before PetscInitialize: every -options_file on the command line exists and each of its lines
    is a PETSc option line ("-key [value]", "alias -a -b", comments, blank). Returns 0, or 1 with a
    one-line message naming the file, the line and what is wrong (PETSc itself would stop inside
-   PetscInitialize with a traceback). No MPI or PETSc calls. */
-PETSC_EXTERN int CsphOptionsFilesCheck(int argc, char **argv, char *msg, size_t len);
+   PetscInitialize with a traceback). No MPI or PETSc calls. geom receives the -csph_geometry that
+   PETSc will see (command line and files in order, the last wins), unchanged when none is given. */
+PETSC_EXTERN int CsphOptionsFilesCheck(int argc, char **argv, char *msg, size_t len, char *geom, size_t glen);
 
 #define CsphOptionsReal(o, h, d, v, r, s)     CsphOptionsReal_Private(PetscOptionsObject, o, h, d, v, r, s)
 #define CsphOptionsInt(o, h, d, v, lo, hi, s) CsphOptionsInt_Private(PetscOptionsObject, o, h, d, v, lo, hi, s)

@@ -11,15 +11,17 @@ extern "C" {
 
 #define CSPH_MAX_BODIES 32
 
-typedef enum { CSPH_SHAPE_RECT = 0, CSPH_SHAPE_DISK = 1 } CsphShape;
+/* rect: a box; disk: a disk (3-D: a ball); cylinder (3-D): the part of a box within radius of a
+   line along z through centre x,y (a whole cylinder, or a quarter of one with its axis on a box edge) */
+typedef enum { CSPH_SHAPE_RECT = 0, CSPH_SHAPE_DISK = 1, CSPH_SHAPE_CYLINDER = 2 } CsphShape;
 typedef enum { CSPH_LATTICE_SQUARE = 0, CSPH_LATTICE_HEX = 1 } CsphLattice;
 PETSC_EXTERN const char *CsphShapeNames[];
 PETSC_EXTERN const char *CsphLatticeNames[];
 
 typedef struct {
   CsphShape shape;
-  PetscReal box[2 * CSPH_DIM]; /* rect: x0, x1, y0, y1 (, z0, z1) */
-  PetscReal centre[CSPH_DIM];  /* disk */
+  PetscReal box[2 * CSPH_DIM]; /* rect, cylinder: x0, x1, y0, y1 (, z0, z1) */
+  PetscReal centre[CSPH_DIM];  /* disk; cylinder: x, y of its axis */
   PetscReal radius;
   PetscInt  material;  /* index into the scene's materials */
   PetscReal rho, p, e; /* p or e given; the other from the EOS */

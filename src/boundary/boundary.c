@@ -1,8 +1,9 @@
-/* Domain sides: open, mirror wall, periodic, or the axis (r = 0 in axisymmetric geometry). */
+/* Domain sides: open, mirror wall (free slip, no slip), symmetry plane, periodic, or the axis (r = 0 in
+   axisymmetric geometry). */
 #include <csph/boundary.h>
 #include <csph/options.h>
 
-const char *CsphBCNames[] = {"none", "wall", "periodic", "axis", "noslip", NULL};
+const char *CsphBCNames[] = {"none", "wall", "periodic", "axis", "noslip", "symmetry", NULL};
 
 PetscErrorCode CsphDomainSetFromOptions(MPI_Comm comm, const CsphGeometry *geom, CsphDomain *d)
 {

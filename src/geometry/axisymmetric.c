@@ -2,6 +2,7 @@
    every 1/r and hoop term of the talk's scheme is here (eqs. 12-14; docs/method-notes.md 2-4). */
 #include <csph/geometry.h>
 #include <csph/stress.h>
+#if CSPH_DIM == 2 /* the r-z half-plane: a 2-D build geometry (geometry.c registers it there only) */
 
 static PetscReal Radius(const PetscReal x[CSPH_DIM])
 {
@@ -76,3 +77,4 @@ PetscErrorCode CsphGeometryGet_Axisymmetric(void *obj)
   *(const CsphGeometry **)obj = &axisymmetric;
   return 0;
 }
+#endif

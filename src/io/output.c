@@ -96,8 +96,14 @@ static int SnapshotIndex(const char *name)
   return strcmp(back, name) ? -1 : k;
 }
 
+/* one momentum column per coordinate (3-D: momentum_z too) */
+#if CSPH_DIM == 2
 static const char kHeader[] =
   "step,t,dt,mass,momentum_x,momentum_y,energy,d_mass,d_momentum_x,d_momentum_y,d_energy,wall\n";
+#else
+static const char kHeader[] = "step,t,dt,mass,momentum_x,momentum_y,momentum_z,energy,d_mass,d_momentum_x,d_momentum_y,"
+                              "d_momentum_z,d_energy,wall\n";
+#endif
 
 /* diagnostics.csv after a restart: the header and the complete rows up to the checkpoint's
    step, in order; anything else (a row cut by a crash, rows past the checkpoint) goes. */
@@ -211,8 +217,9 @@ static PetscErrorCode WriteXDMF(CsphOutput *o, PetscInt N, const CsphStateLayout
       const CsphField *fd = &CsphFields[k];
       const PetscInt   nc = CsphFieldComponents(fd, L->bs);
       if (!(fd->flags & CSPH_FIELD_F_SNAPSHOT) || !CsphFieldPresent(L, fd) || !strcmp(fd->name, "position")) continue;
+      /* XDMF 2: a Vector has up to 3 components; the six of a symmetric 3-D tensor are Tensor6 */
       fprintf(f, "    <Attribute Name=\"%s\" AttributeType=\"%s\" Center=\"Node\">\n", fd->name,
-              nc == 1 ? "Scalar" : "Vector");
+              nc == 1 ? "Scalar" : (nc <= 3 ? "Vector" : (nc == 6 ? "Tensor6" : "Matrix")));
       if (nc == 1)
         fprintf(f, "     <DataItem Dimensions=\"%d\" NumberType=\"%s\" Format=\"HDF\">snap_%04d.h5:/%s</DataItem>\n",
                 (int)N, ntype[fd->h5], (int)s, fd->name);
@@ -341,10 +348,11 @@ PetscErrorCode CsphOutputDiagnostics(CsphOutput *o, CsphParticles *P, PetscReal 
     const CsphTotals *t0 = &o->tot0;
     PetscReal         ps = PetscSqrtReal(2.0 * t0->mass * PetscAbsReal(t0->energy));
     if (ps == 0) ps = 1.0;
-    fprintf(o->diag, "%" PetscInt_FMT ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.6e,%.6e,%.6e,%.6e,%.3f\n", step,
-            (double)t, (double)dt, (double)tt.mass, (double)tt.mom[0], (double)tt.mom[1], (double)tt.energy,
-            (double)((tt.mass - t0->mass) / t0->mass), (double)((tt.mom[0] - t0->mom[0]) / ps),
-            (double)((tt.mom[1] - t0->mom[1]) / ps),
+    fprintf(o->diag, "%" PetscInt_FMT ",%.17g,%.17g,%.17g", step, (double)t, (double)dt, (double)tt.mass);
+    for (int d = 0; d < CSPH_DIM; d++) fprintf(o->diag, ",%.17g", (double)tt.mom[d]);
+    fprintf(o->diag, ",%.17g,%.6e", (double)tt.energy, (double)((tt.mass - t0->mass) / t0->mass));
+    for (int d = 0; d < CSPH_DIM; d++) fprintf(o->diag, ",%.6e", (double)((tt.mom[d] - t0->mom[d]) / ps));
+    fprintf(o->diag, ",%.6e,%.3f\n",
             (double)(t0->energy != 0 ? (tt.energy - t0->energy) / PetscAbsReal(t0->energy) : tt.energy), (double)wall);
   }
   PetscFunctionReturn(0);

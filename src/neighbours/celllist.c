@@ -1,4 +1,6 @@
 #include <csph/neighbours.h>
+#include <stdlib.h>
+#include "walk.h"
 
 PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride, PetscReal size,
                                  const PetscInt64 *key)
@@ -95,9 +97,163 @@ PetscErrorCode CsphCellListLarge(CsphCellList *cl, PetscInt n, const PetscReal *
   PetscFunctionReturn(0);
 }
 
+/* The candidate walk over the cells: each pair (i, j) of records within the support once (half
+   stencil: own cell, then the neighbour cells of larger index in the order below), pairs of two
+   ghosts skipped. It reads only pt (x, h, ghost flag: DIM + 2 reals per record). */
+typedef struct {
+  PetscInt *pair, n, cap, failed;
+} PairSink;
+
+static inline void Keep(PairSink *s, PetscInt i, PetscInt j)
+{
+  if (s->n == s->cap) {
+    PetscInt  cap = 2 * s->cap + 1024;
+    PetscInt *p   = (PetscInt *)realloc(s->pair, sizeof(PetscInt) * 2 * (size_t)cap);
+    if (!p) {
+      s->failed = 1;
+      return;
+    }
+    s->pair = p;
+    s->cap  = cap;
+  }
+  s->pair[2 * s->n]     = i;
+  s->pair[2 * s->n + 1] = j;
+  s->n++;
+}
+
+#define PT_STRIDE (CSPH_DIM + 2)
+static inline void Candidate(const PetscReal *pt, PetscInt i, PetscInt j, PairSink *s)
+{
+  const PetscReal *a = &pt[PT_STRIDE * i], *b = &pt[PT_STRIDE * j];
+  PetscReal        dx[CSPH_DIM];
+  for (int d = 0; d < CSPH_DIM; d++) dx[d] = a[d] - b[d];
+  const PetscReal r2 = CsphDot(dx, dx), hab = 0.5 * (a[CSPH_DIM] + b[CSPH_DIM]);
+  if (r2 >= 4.0 * hab * hab || r2 == 0.0) return;
+  if (a[CSPH_DIM + 1] != 0.0 && b[CSPH_DIM + 1] != 0.0) return;
+  Keep(s, i, j);
+}
+
+/* Pairs of records [i0, i1) x [j0, j1) (the same cell when self); with large, pairs that have a
+   large record are left to the second phase of Walk. */
+static inline void CellPairs(const PetscReal *pt, PetscInt i0, PetscInt i1, PetscInt j0, PetscInt j1, PetscBool self,
+                             PairSink *s, PetscBool large, PetscReal hl)
+{
+  for (PetscInt i = i0; i < i1; i++) {
+    if (large && pt[PT_STRIDE * i + CSPH_DIM] > hl) continue;
+    for (PetscInt j = self ? i + 1 : j0; j < j1; j++) {
+      if (large && pt[PT_STRIDE * j + CSPH_DIM] > hl) continue;
+      Candidate(pt, i, j, s);
+    }
+  }
+}
+
+/* Half stencil: the neighbour cells after the own cell in the walk order (x fastest). */
+#if CSPH_DIM == 2
+#define NHALF 4
+static const PetscInt HalfStencil[NHALF][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+#else
+#define NHALF 13
+static const PetscInt HalfStencil[NHALF][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0},  {1, 1, 0}, {-1, -1, 1},
+                                               {0, -1, 1}, {1, -1, 1}, {-1, 0, 1}, {0, 0, 1}, {1, 0, 1},
+                                               {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
+#endif
+
+static void WalkGrid(const CsphCellList *cl, const PetscReal *pt, PairSink *s, PetscBool large)
+{
+  PetscInt ncell = 1;
+  for (int d = 0; d < CSPH_DIM; d++) ncell *= cl->nc[d];
+  for (PetscInt c = 0; c < ncell; c++) {
+    const PetscInt i0 = cl->start[c], i1 = cl->start[c + 1];
+    if (i0 == i1) continue;
+    PetscInt idx[CSPH_DIM], rem = c;
+    for (int d = 0; d < CSPH_DIM; d++) {
+      idx[d] = rem % cl->nc[d];
+      rem /= cl->nc[d];
+    }
+    CellPairs(pt, i0, i1, 0, i1, PETSC_TRUE, s, large, cl->hlarge);
+    for (int k = 0; k < NHALF; k++) {
+      PetscInt cn = 0, ok = 1;
+      for (int d = CSPH_DIM - 1; d >= 0 && ok; d--) {
+        const PetscInt j = idx[d] + HalfStencil[k][d];
+        ok               = j >= 0 && j < cl->nc[d];
+        cn               = cn * cl->nc[d] + j;
+      }
+      if (ok) CellPairs(pt, i0, i1, cl->start[cn], cl->start[cn + 1], PETSC_FALSE, s, large, cl->hlarge);
+    }
+  }
+}
+
+/* Every pair once: the grid (cells of side support hlarge) for the pairs of two ordinary
+   records, then each large record in sorted order with the ordinary ones within its own reach
+   (cells in walk order) and with the large ones after it. The order in which a particle meets
+   its pairs is then the same on every rank, as with the grid alone. */
+static void Walk(const CsphCellList *cl, const PetscReal *pt, PairSink *s)
+{
+  if (!cl->nlarge) {
+    WalkGrid(cl, pt, s, PETSC_FALSE);
+    return;
+  }
+  WalkGrid(cl, pt, s, PETSC_TRUE);
+  for (PetscInt q = 0; q < cl->nlarge; q++) {
+    const PetscInt   i = cl->large[q];
+    const PetscReal *a = &pt[PT_STRIDE * i];
+    PetscInt         lo[CSPH_DIM], hi[CSPH_DIM], span = 1;
+    for (int d = 0; d < CSPH_DIM; d++) { /* the cells within 2 (h_a + hlarge)/2 of a */
+      const PetscReal R = a[CSPH_DIM] + cl->hlarge;
+      lo[d]             = PetscMax(0, (PetscInt)PetscFloorReal((a[d] - R - cl->lo[d]) / cl->size));
+      hi[d]             = PetscMin(cl->nc[d] - 1, (PetscInt)PetscFloorReal((a[d] + R - cl->lo[d]) / cl->size));
+      span *= hi[d] >= lo[d] ? hi[d] - lo[d] + 1 : 0;
+    }
+    for (PetscInt sp = 0; sp < span; sp++) {
+      PetscInt c = 0, rem = sp, idx[CSPH_DIM];
+      for (int d = 0; d < CSPH_DIM; d++) {
+        idx[d] = lo[d] + rem % (hi[d] - lo[d] + 1);
+        rem /= hi[d] - lo[d] + 1;
+      }
+      for (int d = CSPH_DIM - 1; d >= 0; d--) c = c * cl->nc[d] + idx[d];
+      for (PetscInt j = cl->start[c]; j < cl->start[c + 1]; j++)
+        if (pt[PT_STRIDE * j + CSPH_DIM] <= cl->hlarge) Candidate(pt, i, j, s);
+    }
+    for (PetscInt q2 = q + 1; q2 < cl->nlarge; q2++) Candidate(pt, i, cl->large[q2], s);
+  }
+}
+
+PetscErrorCode CsphCellListPairs(CsphCellList *cl, PetscInt n, const CsphPart *ps, PetscInt nown)
+{
+  PairSink s;
+
+  PetscFunctionBegin;
+  if (n > cl->cap_pt) {
+    PetscCall(PetscFree(cl->pt));
+    cl->cap_pt = n + n / 8 + 64;
+    PetscCall(PetscMalloc1((size_t)PT_STRIDE * cl->cap_pt, &cl->pt));
+  }
+  for (PetscInt k = 0; k < n; k++) {
+    PetscReal *q = &cl->pt[PT_STRIDE * k];
+    for (int d = 0; d < CSPH_DIM; d++) q[d] = ps[k].x[d];
+    q[CSPH_DIM]     = ps[k].h;
+    q[CSPH_DIM + 1] = ps[k].src >= nown ? 1.0 : 0.0;
+  }
+  s.pair   = cl->pair; /* malloc'd by Keep (realloc), so freed with free() */
+  s.n      = 0;
+  s.cap    = cl->cap_pair;
+  s.failed = 0;
+  Walk(cl, cl->pt, &s);
+  cl->pair     = s.pair;
+  cl->cap_pair = s.cap;
+  cl->npair    = s.n;
+  PetscCheck(!s.failed, PETSC_COMM_SELF, PETSC_ERR_MEM, "pair list: out of memory at %" PetscInt_FMT " pairs", s.n);
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode CsphCellListDestroy(CsphCellList *cl)
 {
   PetscFunctionBegin;
+  free(cl->pair);
+  cl->pair     = NULL;
+  cl->cap_pair = cl->npair = 0;
+  PetscCall(PetscFree(cl->pt));
+  cl->cap_pt = 0;
   PetscCall(PetscFree(cl->large));
   cl->cap_large = cl->nlarge = 0;
   PetscCall(PetscFree(cl->start));

@@ -362,7 +362,8 @@ static int IsKey(const char *t)
   return t[0] == '-' && isalpha((unsigned char)t[1]);
 }
 
-static int CheckFile(const char *file, char *msg, size_t len)
+/* geom: the value of the file's last -csph_geometry line, left as it is when there is none */
+static int CheckFile(const char *file, char *msg, size_t len, char *geom, size_t glen)
 {
   FILE *f = fopen(file, "r");
   char  line[4096];
@@ -389,20 +390,24 @@ static int CheckFile(const char *file, char *msg, size_t len)
       fclose(f);
       return 1;
     }
+    if (n == 2 && !strcmp(tok[0], "-csph_geometry")) snprintf(geom, glen, "%s", tok[1]);
   }
   fclose(f);
   return 0;
 }
 
-int CsphOptionsFilesCheck(int argc, char **argv, char *msg, size_t len)
+int CsphOptionsFilesCheck(int argc, char **argv, char *msg, size_t len, char *geom, size_t glen)
 {
   for (int i = 1; i < argc; i++) {
+    /* PETSc reads the command line in order, an options file where it is named: the last wins */
+    if (!strcmp(argv[i], "-csph_geometry") && i + 1 < argc && !IsKey(argv[i + 1]))
+      snprintf(geom, glen, "%s", argv[++i]);
     if (strcmp(argv[i], "-options_file")) continue;
     if (i + 1 >= argc || IsKey(argv[i + 1])) {
       snprintf(msg, len, "-options_file: needs a file name");
       return 1;
     }
-    if (CheckFile(argv[++i], msg, len)) return 1;
+    if (CheckFile(argv[++i], msg, len, geom, glen)) return 1;
   }
   return 0;
 }

@@ -18,8 +18,11 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
   PetscCall(CsphKernelRegisterAll());
   PetscCall(CsphLimiterRegisterAll());
   PetscOptionsBegin(comm, NULL, "csph physics", "csph");
-  PetscCall(CsphOptionsRegistry("-csph_geometry", "Geometry", CsphGeometryList,
-                                CSPH_DIM == 2 ? "axisymmetric" : "cartesian3d", name, sizeof(name), &create));
+  PetscCall(CsphOptionsRegistry("-csph_geometry",
+                                CSPH_DIM == 2 ? "Geometry (cartesian3d: csph starts csph3d, its 3-D build)"
+                                              : "Geometry (planar, axisymmetric: csph3d starts csph, its 2-D build)",
+                                CsphGeometryList, CSPH_DIM == 2 ? "axisymmetric" : "cartesian3d", name, sizeof(name),
+                                &create));
   PetscCall((*create)(&ph->geom));
   PetscCall(CsphOptionsRegistry("-csph_scheme", "Contact scheme (pair factor of eqs. 12-14)", CsphSchemeList,
                                 "harmonic", name, sizeof(name), &create));

@@ -247,7 +247,7 @@ static PetscErrorCode SearchH(CsphRHS *r, PetscReal *href)
 }
 
 /* Jaumann rate of the deviatoric stress (include/csph/stress.h) from the velocity gradient the
-   pairs accumulated, with the hoop strain rate U^r/r of a torus (0 in plane strain). */
+   pairs accumulated, with the hoop strain rate U^r/r of a torus (0 in plane strain and 3-D). */
 static void StressRates(CsphRHS *r, const PetscReal *X, PetscReal *F)
 {
   const CsphStateLayout *L = r->L;
@@ -255,13 +255,9 @@ static void StressRates(CsphRHS *r, const PetscReal *X, PetscReal *F)
   for (PetscInt k = 0; k < r->rec.n; k++) {
     const PetscInt i = r->ps[k].src;
     if (i >= n) continue;
-#if CSPH_DIM == 2
     const PetscReal *x    = &X[i * L->bs];
     const PetscReal  hoop = r->ph->geom->axis ? x[L->u] / r->ps[k].r : 0.0;
     CsphStressRate(r->view.G[i], &x[L->stress], r->sacc[k].gu, hoop, &F[i * L->bs + L->stress]);
-#else
-    (void)X, (void)F, (void)L; /* 3-D strength: refused at set-up (CsphSimSetFromOptions) */
-#endif
   }
 }
 
@@ -368,7 +364,7 @@ PetscErrorCode CsphRHSOwnDensity(CsphRHS *r, const PetscReal *X, PetscReal *rho_
   PetscFunctionReturn(0);
 }
 
-/* Cell lists over owned + halo + mirror records, and the cell-sorted copy the passes walk. */
+/* Cell lists over owned + halo + mirror records, the cell-sorted copy the passes walk and its pair list. */
 PetscErrorCode CsphRHSNeighbours(CsphRHS *r)
 {
   PetscFunctionBegin;
@@ -379,6 +375,7 @@ PetscErrorCode CsphRHSNeighbours(CsphRHS *r)
                               r->ph->kernel.support * href, r->rec.key));
   for (PetscInt k = 0; k < r->rec.n; k++) r->ps[k] = r->rec.p[r->cl.order[k]];
   PetscCall(CsphCellListLarge(&r->cl, r->rec.n, &r->ps[0].h, (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal)), href));
+  PetscCall(CsphCellListPairs(&r->cl, r->rec.n, r->ps, r->rec.nown));
   PetscCall(PetscLogEventEnd(r->ev.neigh, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -4,7 +4,7 @@
 #include <string.h>
 #include <math.h>
 
-const char *CsphShapeNames[]   = {"rect", "disk", NULL};
+const char *CsphShapeNames[]   = {"rect", "disk", "cylinder", NULL};
 const char *CsphLatticeNames[] = {"square", "hex", NULL};
 
 /* squared distance from x to the rectangle (0 inside) */
@@ -15,8 +15,15 @@ static PetscReal RectDist2(const CsphBody *a, const PetscReal x[CSPH_DIM])
   return CsphDot(d, d);
 }
 
+/* a cylinder is tested by its box (it can only report an overlap that is not there) */
 PetscBool CsphBodiesOverlap(const CsphBody *a, const CsphBody *b)
 {
+  if (a->shape == CSPH_SHAPE_CYLINDER || b->shape == CSPH_SHAPE_CYLINDER) {
+    CsphBody ra = *a, rb = *b;
+    if (ra.shape == CSPH_SHAPE_CYLINDER) ra.shape = CSPH_SHAPE_RECT;
+    if (rb.shape == CSPH_SHAPE_CYLINDER) rb.shape = CSPH_SHAPE_RECT;
+    return CsphBodiesOverlap(&ra, &rb);
+  }
   if (a->shape == CSPH_SHAPE_DISK && b->shape == CSPH_SHAPE_RECT) return CsphBodiesOverlap(b, a);
   if (a->shape == CSPH_SHAPE_RECT && b->shape == CSPH_SHAPE_RECT) {
     for (int k = 0; k < CSPH_DIM; k++)
@@ -32,12 +39,20 @@ PetscBool CsphBodiesOverlap(const CsphBody *a, const CsphBody *b)
   return RectDist2(a, b->centre) < b->radius * b->radius ? PETSC_TRUE : PETSC_FALSE; /* rect a, disk b */
 }
 
+/* squared distance of x from a cylinder's axis */
+static PetscReal AxisDist2(const CsphBody *b, const PetscReal x[CSPH_DIM])
+{
+  PetscReal s = 0.0;
+  for (int k = 0; k < CSPH_DIM - 1; k++) s += (x[k] - b->centre[k]) * (x[k] - b->centre[k]);
+  return s;
+}
+
 PetscBool CsphBodyContains(const CsphBody *b, const PetscReal x[CSPH_DIM])
 {
-  if (b->shape == CSPH_SHAPE_RECT) {
+  if (b->shape != CSPH_SHAPE_DISK) {
     for (int k = 0; k < CSPH_DIM; k++)
       if (!(x[k] >= b->box[2 * k] && x[k] < b->box[2 * k + 1])) return PETSC_FALSE;
-    return PETSC_TRUE;
+    return b->shape == CSPH_SHAPE_RECT || AxisDist2(b, x) < b->radius * b->radius ? PETSC_TRUE : PETSC_FALSE;
   }
   PetscReal d[CSPH_DIM];
   for (int k = 0; k < CSPH_DIM; k++) d[k] = x[k] - b->centre[k];
@@ -45,7 +60,8 @@ PetscBool CsphBodyContains(const CsphBody *b, const PetscReal x[CSPH_DIM])
 }
 
 /* Lattice points of a body and the measure each stands for. Rectangles are tiled exactly
-   (spacing adjusted to fit a whole number of rows); disks keep the lattice points inside. The
+   (spacing adjusted to fit a whole number of rows); cylinders tile their box and keep the points
+   within their radius; disks keep the lattice points inside. The
    hex lattice shifts alternate rows of x by a quarter spacing each way. */
 PetscErrorCode CsphBodyLattice(const CsphBody *b, CsphLattice lat, PetscInt *n, PetscReal **pts)
 {
@@ -56,7 +72,7 @@ PetscErrorCode CsphBodyLattice(const CsphBody *b, CsphLattice lat, PetscInt *n, 
   PetscFunctionBegin;
   for (int d = 0; d < CSPH_DIM; d++) {
     const PetscReal f = d == 1 ? rowf : 1.0;
-    if (b->shape == CSPH_SHAPE_RECT) {
+    if (b->shape != CSPH_SHAPE_DISK) {
       const PetscReal L = b->box[2 * d + 1] - b->box[2 * d];
       nc[d]             = PetscMax(1, (PetscInt)round(L / (d == 1 ? b->dx * rowf : b->dx)));
       s[d]              = L / nc[d];
@@ -84,6 +100,7 @@ PetscErrorCode CsphBodyLattice(const CsphBody *b, CsphLattice lat, PetscInt *n, 
       for (int d = 0; d < CSPH_DIM; d++) r[d] = x[d] - b->centre[d];
       if (CsphDot(r, r) >= b->radius * b->radius) continue;
     }
+    if (b->shape == CSPH_SHAPE_CYLINDER && !(AxisDist2(b, x) < b->radius * b->radius)) continue;
     for (int d = 0; d < CSPH_DIM; d++) (*pts)[(CSPH_DIM + 1) * k + d] = x[d];
     (*pts)[(CSPH_DIM + 1) * k + CSPH_DIM] = A;
     k++;
@@ -105,25 +122,31 @@ static PetscErrorCode BodySetFromOptions(PetscOptionItems *PetscOptionsObject, M
   OPT("shape");
   PetscCall(CsphOptionsChoice(opt, "Body shape", CsphShapeNames, &shape, NULL));
   b->shape = (CsphShape)shape;
-  if (b->shape == CSPH_SHAPE_RECT) {
+  CsphRequire(comm, CSPH_DIM == 3 || b->shape != CSPH_SHAPE_CYLINDER,
+              "%s: cylinder is a 3-D shape (in r-z a cylinder is a rect from the axis)", opt);
+  if (b->shape != CSPH_SHAPE_DISK) {
     nv = 2 * CSPH_DIM;
     OPT("box");
     PetscCall(CsphOptionsRealArray(opt, CSPH_DIM == 2 ? "Rectangle x0,x1,y0,y1" : "Box x0,x1,y0,y1,z0,z1", b->box, 0,
                                    &nv, CSPH_ANY, &set));
-    CsphRequire(comm, set, "%s: a rectangle needs x0,x1,y0,y1", opt);
+    CsphRequire(comm, set, "%s: a %s needs %s", opt, CsphShapeNames[b->shape],
+                CSPH_DIM == 2 ? "x0,x1,y0,y1" : "x0,x1,y0,y1,z0,z1");
     box_set = set;
     for (int d = 0; d < CSPH_DIM; d++)
       CsphRequire(comm, !set || b->box[2 * d + 1] > b->box[2 * d], "%s: empty rectangle", opt);
     CsphRequire(comm, !(geom->axis && set && b->box[0] < 0), "%s: r0 = %g < 0 in axisymmetric geometry", opt,
                 (double)b->box[0]);
-  } else {
-    nv = CSPH_DIM;
+  }
+  if (b->shape != CSPH_SHAPE_RECT) {
+    const PetscBool cyl = (PetscBool)(b->shape == CSPH_SHAPE_CYLINDER);
+    nv                  = cyl ? CSPH_DIM - 1 : CSPH_DIM;
     OPT("centre");
-    PetscCall(CsphOptionsRealArray(opt, "Disk centre x,y", b->centre, 0, &nv, CSPH_ANY, &set));
-    CsphRequire(comm, set, "%s: a disk needs its centre", opt);
+    PetscCall(
+      CsphOptionsRealArray(opt, cyl ? "Cylinder axis x,y" : "Disk centre x,y (,z)", b->centre, 0, &nv, CSPH_ANY, &set));
+    CsphRequire(comm, set, "%s: a %s needs its centre", opt, CsphShapeNames[b->shape]);
     OPT("radius");
-    PetscCall(CsphOptionsReal(opt, "Disk radius", 0.0, &b->radius, CSPH_POSITIVE, &set));
-    CsphRequire(comm, set, "%s: a disk needs its radius", opt);
+    PetscCall(CsphOptionsReal(opt, "Disk (cylinder) radius", 0.0, &b->radius, CSPH_POSITIVE, &set));
+    CsphRequire(comm, set, "%s: a %s needs its radius", opt, CsphShapeNames[b->shape]);
   }
   PetscCall(PetscStrncpy(mname, mats->mat[0].name, sizeof(mname)));
   OPT("material");
@@ -179,11 +202,11 @@ static PetscErrorCode BodySetFromOptions(PetscOptionItems *PetscOptionsObject, M
   OPT("dx");
   PetscCall(CsphOptionsReal(opt, "Particle spacing of this body", sc->dx, &b->dx, CSPH_POSITIVE, NULL));
   /* a body thinner than its spacing would get particles of a vanishing volume and h */
-  for (int d = 0; d < CSPH_DIM && b->shape == CSPH_SHAPE_RECT && box_set; d++)
+  for (int d = 0; d < CSPH_DIM && b->shape != CSPH_SHAPE_DISK && box_set; d++)
     CsphRequire(comm, b->box[2 * d + 1] - b->box[2 * d] >= b->dx,
                 "-csph_body%" PetscInt_FMT "_box: the rectangle is %g across, less than its particle spacing %g", k,
                 (double)(b->box[2 * d + 1] - b->box[2 * d]), (double)b->dx);
-  CsphRequire(comm, b->shape != CSPH_SHAPE_DISK || b->radius >= 0.5 * b->dx,
+  CsphRequire(comm, b->shape == CSPH_SHAPE_RECT || b->radius >= 0.5 * b->dx,
               "-csph_body%" PetscInt_FMT "_radius: %g is less than half the particle spacing %g", k, (double)b->radius,
               (double)b->dx);
   b->ncut = CSPH_MAX_BODIES;

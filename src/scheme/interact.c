@@ -49,8 +49,10 @@ static inline const CsphMaterialPair *MaterialPair(const ForceCtx *ctx, const Cs
    h = 1.2 dx). docs/method-notes.md 4. */
 static inline PetscBool SelfImage(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b)
 {
-  return (PetscBool)((b->src >= ctx->nreal && ctx->msrc[b->src] == a->src) ||
-                     (a->src >= ctx->nreal && ctx->msrc[a->src] == b->src));
+  /* across a plane of symmetry the image is the particle's real neighbour of the whole body: an
+     ordinary pair (reconstructed, plain W'), so that half a body is the whole one */
+  return (PetscBool)((b->src >= ctx->nreal && ctx->msrc[b->src] == a->src && ctx->mbc[b->src] != CSPH_BC_SYMMETRY) ||
+                     (a->src >= ctx->nreal && ctx->msrc[a->src] == b->src && ctx->mbc[a->src] != CSPH_BC_SYMMETRY));
 }
 static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal d, PetscReal hab)
 {
@@ -274,7 +276,7 @@ static inline void MusclStress(const ForceCtx *ctx, const CsphStressGrad *ga, co
 
 static inline PetscBool WallGhost(const ForceCtx *ctx, const CsphPart *p)
 {
-  return (PetscBool)(p->src >= ctx->nreal && ctx->mbc[p->src] != CSPH_BC_AXIS);
+  return (PetscBool)(p->src >= ctx->nreal && ctx->mbc[p->src] != CSPH_BC_AXIS && ctx->mbc[p->src] != CSPH_BC_SYMMETRY);
 }
 
 /* MUSCL and/or correction (eqs. 15-17). muscl, kgc are compile-time constants at the call

@@ -92,8 +92,6 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   PetscCall(CsphPartitionSetFromOptions(sim->comm, &sim->part));
   /* the state carries what the scene's materials need: a gas run has no stress slots */
   CsphMaterialsStateNeeds(&sim->ph.mats, &needs);
-  CsphRequire(sim->comm, CSPH_DIM == 2 || needs.stress == 0,
-              "-csph_material_*_strength: strength is not yet in the 3-D build (use csph, the 2-D build)");
   PetscCall(CsphStateLayoutSetUp(&L, sim->ph.energy, &needs));
   L.dual_eta    = sim->ph.dual_eta;
   sim->P.layout = L;

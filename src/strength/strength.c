@@ -35,7 +35,6 @@ PetscErrorCode CsphMaterialsPlasticReturn(const CsphMaterials *mats, const CsphS
 {
   PetscFunctionBegin;
   if (L->nstress <= 0) PetscFunctionReturn(0);
-  PetscCheck(CSPH_DIM == 2, PETSC_COMM_SELF, PETSC_ERR_SUP, "strength is not yet in the 3-D build");
   for (PetscInt i = 0; i < n; i++) {
     const CsphStrength *s = &mats->strength[mat[i]];
     PetscReal          *x = &st[i * L->bs];
