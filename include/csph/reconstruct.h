@@ -40,9 +40,13 @@ typedef struct {
 /* Slope limiter: from the particle's own estimate d = grad q . (x_b - x_a) and the pair
    difference D = q_b - q_a, the limited increment over the full pair distance. */
 typedef PetscReal (*CsphLimiterFn)(PetscReal d, PetscReal D);
+/* kind: one of the built-in limiters, which the pair loop calls inline (the call through f, 22
+   times per 3-D solid pair, was a fifth of a 3-D run); CSPH_LIMITER_OTHER for any other */
+typedef enum { CSPH_LIMITER_MINMOD, CSPH_LIMITER_VANLEER, CSPH_LIMITER_MC, CSPH_LIMITER_OTHER } CsphLimiterKind;
 typedef struct {
-  const char   *name;
-  CsphLimiterFn f;
+  const char     *name;
+  CsphLimiterFn   f;
+  CsphLimiterKind kind;
 } CsphLimiter;
 
 static inline PetscReal CsphMinmod(PetscReal d, PetscReal D)

@@ -19,17 +19,18 @@ static PetscReal MC(PetscReal d, PetscReal D)
   return CsphMC(d, D);
 }
 
-#define LIMITER(fname, str, fn) \
+#define LIMITER(fname, str, fn, k) \
   static PetscErrorCode fname(void *obj) \
   { \
     CsphLimiter *l = (CsphLimiter *)obj; \
     l->name        = str; \
     l->f           = fn; \
+    l->kind        = k; \
     return 0; \
   }
-LIMITER(CreateMinmod, "minmod", Minmod)
-LIMITER(CreateVanLeer, "vanleer", VanLeer)
-LIMITER(CreateMC, "mc", MC)
+LIMITER(CreateMinmod, "minmod", Minmod, CSPH_LIMITER_MINMOD)
+LIMITER(CreateVanLeer, "vanleer", VanLeer, CSPH_LIMITER_VANLEER)
+LIMITER(CreateMC, "mc", MC, CSPH_LIMITER_MC)
 
 PetscFunctionList CsphLimiterList = NULL;
 

@@ -18,6 +18,7 @@ typedef struct {
   CsphPairFactorFn      K;
   CsphRiemannFn         rs; /* NULL: the acoustic solver, inlined */
   CsphLimiterFn         lim;
+  CsphLimiterKind       limkind;
   PetscBool             shock;    /* two-shock impedance (CsphShockImpedance) */
   const CsphMaterials  *mats;     /* per material: shock slope, lowest pressure; pair table */
   const PetscInt       *msrc;     /* mirror ghost -> its source (indices >= nreal) */
@@ -176,6 +177,17 @@ static inline void Contact(const ForceCtx *ctx, const CsphPart *a, const CsphPar
   Solve(ctx, a, b, ql[CSPH_Q_RHO], qr[CSPH_Q_RHO], l, r, Ps, Us);
 }
 
+/* The slope limiter: the built-in ones inline, others through the table */
+static inline PetscReal Limit(const ForceCtx *ctx, PetscReal d, PetscReal D)
+{
+  switch (ctx->limkind) {
+  case CSPH_LIMITER_VANLEER: return CsphVanLeer(d, D);
+  case CSPH_LIMITER_MINMOD: return CsphMinmod(d, D);
+  case CSPH_LIMITER_MC: return CsphMC(d, D);
+  default: return ctx->lim(d, D);
+  }
+}
+
 /* Limited states at the pair midpoint: q_l = q_a + lim(grad q_a . (x_b - x_a), q_b - q_a)/2,
    q_r likewise from b; ql, qr hold the particle values on entry. */
 static inline void Muscl(const ForceCtx *ctx, const CsphPart *a, const CsphGrad *ga, const CsphGrad *gb,
@@ -184,8 +196,8 @@ static inline void Muscl(const ForceCtx *ctx, const CsphPart *a, const CsphGrad 
   PetscReal l2[CSPH_NQ], r2s[CSPH_NQ];
   for (int k = 0; k < CSPH_NQ; k++) {
     const PetscReal D  = qr[k] - ql[k];
-    PetscReal       dl = 0.5 * ctx->lim(-CsphDot(ga->g[k], dx), D);
-    PetscReal       dr = 0.5 * ctx->lim(-CsphDot(gb->g[k], dx), D);
+    PetscReal       dl = 0.5 * Limit(ctx, -CsphDot(ga->g[k], dx), D);
+    PetscReal       dr = 0.5 * Limit(ctx, -CsphDot(gb->g[k], dx), D);
     /* each limited half-increment may reach up to the other particle's value, so together they
        can cross and reverse the pair's jump (seen at the foot of the Sedov shock: a cold
        particle reconstructed to P = 0.2, its hot neighbour to 0.008; the contact then expands
@@ -262,8 +274,8 @@ static inline void MusclStress(const ForceCtx *ctx, const CsphStressGrad *ga, co
 {
   for (int c = 0; c < CSPH_NSYM; c++) {
     const PetscReal D  = Sr[c] - Sl[c];
-    PetscReal       dl = 0.5 * ctx->lim(-CsphDot(ga->g[c], dx), D);
-    PetscReal       dr = 0.5 * ctx->lim(-CsphDot(gb->g[c], dx), D);
+    PetscReal       dl = 0.5 * Limit(ctx, -CsphDot(ga->g[c], dx), D);
+    PetscReal       dr = 0.5 * Limit(ctx, -CsphDot(gb->g[c], dx), D);
     if (PetscAbsReal(dl + dr) > PetscAbsReal(D)) {
       const PetscReal f = D / (dl + dr);
       dl *= f;
@@ -457,6 +469,7 @@ PetscErrorCode CsphRHSPairs(CsphRHS *r)
   ctx.sigma    = ph->kernel.sigma;
   ctx.K        = ph->pair->K;
   ctx.lim      = ph->limiter.f;
+  ctx.limkind  = ph->limiter.kind;
   ctx.rs       = ph->riemann.acoustic ? NULL : ph->riemann.solve;
   ctx.shock    = ph->riemann.shock;
   ctx.mats     = &ph->mats;
