@@ -15,9 +15,8 @@ typedef void (*CsphPairFn)(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM],
 PETSC_EXTERN PetscErrorCode CsphCellListPairs(CsphCellList *cl, PetscInt n, const CsphPart *ps, PetscInt nown);
 
 /* Every pair of the list, with dx = x_i - x_j, r2 = |dx|^2 and hab = (h_i + h_j)/2 */
-static inline void CsphCellWalk(const CsphCellList *cl, const CsphPart *ps, PetscInt nown, CsphPairFn fn, void *ctx)
+static inline void CsphCellWalk(const CsphCellList *cl, const CsphPart *ps, CsphPairFn fn, void *ctx)
 {
-  (void)nown;
   for (PetscInt q = 0; q < cl->npair; q++) {
     const PetscInt  i = cl->pair[2 * q], j = cl->pair[2 * q + 1];
     const CsphPart *a = &ps[i], *b = &ps[j];

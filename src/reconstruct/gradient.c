@@ -76,8 +76,8 @@ PetscErrorCode CsphRHSGradients(CsphRHS *r)
   ctx.sg    = r->sgs;
   if (solid) {
     PetscCall(PetscArrayzero(r->sgs, rec->n));
-    CsphCellWalk(&r->cl, r->ps, rec->nown, PairGradSolid, &ctx);
-  } else CsphCellWalk(&r->cl, r->ps, rec->nown, PairGrad, &ctx);
+    CsphCellWalk(&r->cl, r->ps, PairGradSolid, &ctx);
+  } else CsphCellWalk(&r->cl, r->ps, PairGrad, &ctx);
   /* owned: invert L (guarded), correct the gradients, store by particle index */
   for (PetscInt k = 0; k < rec->n; k++) {
     const PetscInt i = r->ps[k].src;

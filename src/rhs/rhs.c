@@ -352,7 +352,7 @@ PetscErrorCode CsphRHSOwnDensity(CsphRHS *r, const PetscReal *X, PetscReal *rho_
   PetscCall(PetscCalloc2(r->rec.n, &c.n, (size_t)r->rec.n * CSPH_DIM, &c.m1));
   c.ps = r->ps;
   c.k  = r->ph->kernel;
-  CsphCellWalk(&r->cl, r->ps, r->rec.nown, OwnPair, &c);
+  CsphCellWalk(&r->cl, r->ps, OwnPair, &c);
   for (PetscInt k = 0; k < r->rec.n; k++) {
     const CsphPart *p = &r->ps[k];
     if (p->src >= n) continue;
@@ -400,6 +400,6 @@ PetscErrorCode CsphRHSVisitPairs(CsphRHS *r, CsphPairVisitor fn, void *ctx)
   VisitCtx c = {r->ps, fn, ctx};
 
   PetscFunctionBegin;
-  CsphCellWalk(&r->cl, r->ps, r->rec.nown, Visit, &c);
+  CsphCellWalk(&r->cl, r->ps, Visit, &c);
   PetscFunctionReturn(0);
 }

@@ -486,15 +486,15 @@ PetscErrorCode CsphRHSPairs(CsphRHS *r)
     const PetscBool muscl = (PetscBool)(ph->reconstruction == CSPH_RECON_MUSCL);
     const PetscBool kgc   = (PetscBool)(ph->correction == CSPH_CORR_KGC);
     PetscCall(PetscArrayzero(r->sacc, r->rec.n));
-    if (muscl && kgc) CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairSolidMusclKgc, &ctx);
-    else if (muscl) CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairSolidMuscl, &ctx);
-    else if (kgc) CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairSolidKgc, &ctx);
-    else CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairSolid, &ctx);
+    if (muscl && kgc) CsphCellWalk(&r->cl, r->ps, PairSolidMusclKgc, &ctx);
+    else if (muscl) CsphCellWalk(&r->cl, r->ps, PairSolidMuscl, &ctx);
+    else if (kgc) CsphCellWalk(&r->cl, r->ps, PairSolidKgc, &ctx);
+    else CsphCellWalk(&r->cl, r->ps, PairSolid, &ctx);
   } else if (ph->reconstruction == CSPH_RECON_MUSCL && ph->correction == CSPH_CORR_KGC)
-    CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairMusclKgc, &ctx);
-  else if (ph->reconstruction == CSPH_RECON_MUSCL) CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairMuscl, &ctx);
-  else if (ph->correction == CSPH_CORR_KGC) CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairKgc, &ctx);
-  else CsphCellWalk(&r->cl, r->ps, r->rec.nown, PairFirstOrder, &ctx);
+    CsphCellWalk(&r->cl, r->ps, PairMusclKgc, &ctx);
+  else if (ph->reconstruction == CSPH_RECON_MUSCL) CsphCellWalk(&r->cl, r->ps, PairMuscl, &ctx);
+  else if (ph->correction == CSPH_CORR_KGC) CsphCellWalk(&r->cl, r->ps, PairKgc, &ctx);
+  else CsphCellWalk(&r->cl, r->ps, PairFirstOrder, &ctx);
   PetscCall(PetscLogEventEnd(r->ev.pairs, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
