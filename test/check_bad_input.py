@@ -83,10 +83,12 @@ for opt in ["-csph_shock_s", "-csph_progress", "-csph_output_dt", "-csph_checkpo
 numeric("-csph_body1_cut", valid=("zero",))  # cutting body 0 out of body 1 is valid
 numeric("-csph_dual_eta", valid=("zero",))  # 0: E - U^2/2 wherever it is not negative
 # the parameters of the condensed-matter EOS (a tension cut-off may be 0 or negative)
-for eos, keys in [("tait", ["rho0", "B", "n"]), ("miegruneisen", ["rho0", "c0", "s", "Gamma0"])]:
+for eos, keys in [("tait", ["rho0", "B", "n"]), ("miegruneisen", ["rho0", "c0", "s", "Gamma0"]),
+                  ("jwl", ["rho0", "A", "B", "R1", "R2", "omega"])]:
     for k in keys:
         numeric(f"-csph_material_gas_{k}", pre=("-csph_material_gas_eos", eos))
-    numeric("-csph_material_gas_pcut", valid=("zero", "negative"), pre=("-csph_material_gas_eos", eos))
+    if eos != "jwl":  # JWL products carry no tension: no cut-off option
+        numeric("-csph_material_gas_pcut", valid=("zero", "negative"), pre=("-csph_material_gas_eos", eos))
 # strength parameters (issue 12): each number of each model, a solid without its modulus, an
 # unknown model, a melting point below room temperature
 SOLID = {"elastic_plastic": ["-csph_material_gas_shear_modulus", "1", "-csph_material_gas_yield", "1"], "johnson_cook": []}

@@ -84,6 +84,41 @@ TEST_CASE("Tait EOS: P(rho0) = 0, c^2 = dP/drho by finite differences, tension c
   CsphMaterialsDestroy(&m);
 }
 
+TEST_CASE(
+  "JWL EOS (TNT): the CJ point of its own data, c^2 by finite differences along an isentrope, energy round trip",
+  "[units]")
+{
+  PetscOptionsClear(nullptr);
+  PetscOptionsInsertString(nullptr, "-csph_materials tnt -csph_material_tnt_eos jwl"); // TNT defaults
+  CsphMaterials m;
+  REQUIRE(CsphMaterialsSetFromOptions(PETSC_COMM_WORLD, 0.0, &m) == 0);
+  // Rayleigh line from the unreacted charge (rho0 1630, at rest, e0 = E0/rho0 = 7.0e9/1630) with
+  // D = 6930 m/s and P_CJ = 21 GPa (docs/materials.md): u = P/(rho0 D), rho = rho0 D/(D - u) and the
+  // Hugoniot energy e0 + P (1/rho0 - 1/rho)/2. JWL must give back P_CJ there, and the CJ condition
+  // c = D - u (the Rayleigh line tangent to the isentrope); measured -0.016 % and -0.017 %, so 0.1 %
+  const double rho0 = 1630, D = 6930, Pcj = 21e9, u = Pcj / (rho0 * D), rho = rho0 * D / (D - u);
+  const double e = 7.0e9 / rho0 + 0.5 * Pcj * (1 / rho0 - 1 / rho);
+  double       P, c, Pp, Pm, cc;
+  CsphMaterialEval(&m.mat[0], rho, e, &P, &c);
+  CHECK(P == Approx(Pcj).epsilon(1e-3));
+  CHECK(c == Approx(D - u).epsilon(1e-3));
+  // c^2 = dP/drho along de = P/rho^2 drho, at the CJ state and expanded to 1/10 of rho0
+  for (double r : {rho, 1630.0, 163.0}) {
+    const double ee = r == rho ? e : 3e6, h = 1e-4 * r;
+    CsphMaterialEval(&m.mat[0], r, ee, &P, &c);
+    CsphMaterialEval(&m.mat[0], r + h, ee + P / (r * r) * h, &Pp, &cc);
+    CsphMaterialEval(&m.mat[0], r - h, ee - P / (r * r) * h, &Pm, &cc);
+    CHECK(c * c == Approx((Pp - Pm) / (2 * h)).epsilon(1e-6)); // central difference error O(h^2)
+    CHECK(m.mat[0].ops.energy(&m.mat[0], r, P) == Approx(ee).epsilon(1e-12));
+  }
+  // far expanded the products are an ideal gas of gamma = 1 + omega: P -> omega rho e
+  CsphMaterialEval(&m.mat[0], 1.0, 1e6, &P, &c);
+  CHECK(P == Approx(0.3 * 1.0 * 1e6).epsilon(1e-9));
+  CHECK(m.pmin[0] == 0.0);
+  CHECK(m.shock_s[0] == Approx(1.15)); // (gamma + 1)/2
+  CsphMaterialsDestroy(&m);
+}
+
 TEST_CASE("Mie-Grueneisen EOS: Hugoniot points, c^2 along an isentrope by finite differences, tension cap", "[units]")
 {
   PetscOptionsClear(nullptr);

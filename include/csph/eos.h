@@ -44,6 +44,7 @@ PETSC_EXTERN PetscErrorCode CsphEOSCreate_Ideal(CsphMaterial *m);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_Stiffened(CsphMaterial *m);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_Tait(CsphMaterial *m);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_MieGruneisen(CsphMaterial *m);
+PETSC_EXTERN PetscErrorCode CsphEOSCreate_JWL(CsphMaterial *m);
 
 /* The destroy of an EOS whose data is one PetscMalloc'ed block */
 PETSC_EXTERN PetscErrorCode CsphEOSDestroyData(CsphMaterial *m);

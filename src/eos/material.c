@@ -13,6 +13,7 @@ PetscErrorCode CsphEOSRegisterAll(void)
   PetscCall(CsphRegister(&CsphEOSList, "stiffened", CsphEOSCreate_Stiffened));
   PetscCall(CsphRegister(&CsphEOSList, "tait", CsphEOSCreate_Tait));
   PetscCall(CsphRegister(&CsphEOSList, "miegruneisen", CsphEOSCreate_MieGruneisen));
+  PetscCall(CsphRegister(&CsphEOSList, "jwl", CsphEOSCreate_JWL));
   PetscFunctionReturn(0);
 }
 
