@@ -130,3 +130,20 @@ inline double MaxRateTimesH(CsphSim *sim)
   MPI_Allreduce(MPI_IN_PLACE, &big, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
   return big;
 }
+
+// Relative imbalance per RHS of sum_a m_a dQ_a/dt over all ranks, Q = each velocity component then
+// E (rel[CSPH_DIM]): |sum| / sum |terms|, round-off for an exact pair exchange
+inline void Imbalance(CsphSim *sim, double rel[CSPH_DIM + 1])
+{
+  auto                   f                     = Rhs(sim);
+  const CsphStateLayout &L                     = sim->P.layout;
+  double                 s[2 * (CSPH_DIM + 1)] = {0};
+  for (PetscInt i = 0; i < NOwn(sim); i++)
+    for (int k = 0; k <= CSPH_DIM; k++) {
+      const double t = Mass(sim, i) * f[i * L.bs + (k < CSPH_DIM ? L.u + k : L.E)];
+      s[k] += t;
+      s[CSPH_DIM + 1 + k] += std::fabs(t);
+    }
+  MPI_Allreduce(MPI_IN_PLACE, s, 2 * (CSPH_DIM + 1), MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  for (int k = 0; k <= CSPH_DIM; k++) rel[k] = std::fabs(s[k]) / s[CSPH_DIM + 1 + k];
+}

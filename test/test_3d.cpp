@@ -183,24 +183,6 @@ TEST_CASE("3-D: corrected gradients are exact for linear fields in a ball with a
   CsphSimDestroy(&sim);
 }
 
-// Relative imbalance of sum_a m_a dQ_a/dt, Q = U^x, U^y, U^z, E
-static void Imbalance(CsphSim *sim, double rel[4])
-{
-  auto                   f    = Rhs(sim);
-  const CsphStateLayout &L    = sim->P.layout;
-  double                 s[8] = {0};
-  for (PetscInt i = 0; i < NOwn(sim); i++) {
-    int k = 0;
-    for (PetscInt c : {L.u, L.u + 1, L.u + 2, L.E}) {
-      s[k] += Mass(sim, i) * f[i * L.bs + c];
-      s[4 + k] += std::fabs(Mass(sim, i) * f[i * L.bs + c]);
-      k++;
-    }
-  }
-  MPI_Allreduce(MPI_IN_PLACE, s, 8, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
-  for (int k = 0; k < 4; k++) rel[k] = std::fabs(s[k]) / s[4 + k];
-}
-
 TEST_CASE("3-D: total momentum and energy conserved to round-off per RHS, gas and solid, every variant",
           "[conservation]")
 {

@@ -163,25 +163,6 @@ static CsphSim *RunPerturbed(const std::string &opts)
   return sim;
 }
 
-// Relative imbalance of sum_a m_a dQ_a/dt for Q = U^x (planar only), U^y|U^z, E.
-static void Imbalance(CsphSim *sim, double rel[3])
-{
-  auto        f = Rhs(sim);
-  const Slots S(sim);
-  double      s[6] = {0, 0, 0, 0, 0, 0};
-  for (PetscInt i = 0; i < NOwn(sim); i++) {
-    const double m = Mass(sim, i);
-    int          k = 0;
-    for (int c : {S.ux, S.uy, S.E}) {
-      s[k] += m * f[i * S.bs + c];
-      s[3 + k] += std::fabs(m * f[i * S.bs + c]);
-      k++;
-    }
-  }
-  GlobalSum(s, 6);
-  for (int k = 0; k < 3; k++) rel[k] = std::fabs(s[k]) / s[3 + k];
-}
-
 static const char *kVariants[] = {
   " -csph_reconstruction none -csph_correction none", " -csph_reconstruction muscl -csph_correction none",
   " -csph_reconstruction none -csph_correction kgc", " -csph_reconstruction muscl -csph_correction kgc"};

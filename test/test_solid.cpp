@@ -87,24 +87,6 @@ TEST_CASE("a stress-free solid with free surfaces stays at rest (planar and axis
     }
 }
 
-// Relative imbalance of sum_a m_a dQ_a/dt, Q = U^x, U^y (U^z), E
-static void SolidImbalance(CsphSim *sim, double rel[3])
-{
-  auto                   f    = Rhs(sim);
-  const CsphStateLayout &L    = sim->P.layout;
-  double                 s[6] = {0, 0, 0, 0, 0, 0};
-  for (PetscInt i = 0; i < NOwn(sim); i++) {
-    int k = 0;
-    for (PetscInt c : {L.u, L.u + 1, L.E}) {
-      s[k] += Mass(sim, i) * f[i * L.bs + c];
-      s[3 + k] += std::fabs(Mass(sim, i) * f[i * L.bs + c]);
-      k++;
-    }
-  }
-  MPI_Allreduce(MPI_IN_PLACE, s, 6, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
-  for (int k = 0; k < 3; k++) rel[k] = std::fabs(s[k]) / s[3 + k];
-}
-
 // a solid disk and a block with random velocities, densities, energies and stresses, away from the axis
 static CsphSim *StressedBlob(const std::string &opts)
 {
@@ -133,7 +115,7 @@ TEST_CASE("solids: total momentum and energy conserved to round-off per RHS in a
         CsphSim *sim = StressedBlob(std::string(variant) + " -csph_geometry axisymmetric -csph_scheme " + scheme +
                                     " -csph_energy " + energy);
         REQUIRE(sim);
-        SolidImbalance(sim, rel);
+        Imbalance(sim, rel);
         INFO(scheme << variant << " " << energy << ": z-momentum " << rel[1] << ", energy " << rel[2]);
         // round-off of a sum of ~10^4 pair terms of either sign, relative to sum |terms|
         // (the internal form: sum m (de + U.dU) is the balance)
@@ -160,7 +142,7 @@ TEST_CASE("solids: total momentum and energy conserved to round-off per RHS in a
       }
     CsphSim *sim = StressedBlob(std::string(variant) + " -csph_geometry planar");
     REQUIRE(sim);
-    SolidImbalance(sim, rel);
+    Imbalance(sim, rel);
     INFO("planar" << variant << ": x " << rel[0] << ", y " << rel[1] << ", energy " << rel[2]);
     CHECK(rel[0] < 1e-13);
     CHECK(rel[1] < 1e-13);
@@ -376,7 +358,7 @@ TEST_CASE("solids next to the axis: the zone conserves z-momentum and energy per
       for (int c = 0; c < CSPH_NSYM; c++) S[c] = 0.03 * Hash(id, 4 + c);
     });
     double rel[3];
-    SolidImbalance(sim, rel);
+    Imbalance(sim, rel);
     INFO(variant << ": z-momentum " << rel[1] << ", energy " << rel[2]);
     CHECK(rel[1] < 1e-13);
     CHECK(rel[2] < 1e-13);

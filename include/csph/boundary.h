@@ -41,6 +41,13 @@ static inline PetscBool CsphDomainMirror(const CsphDomain *d, PetscInt dim, Pets
                                                                                                   : PETSC_FALSE;
 }
 
+/* a rigid wall (wall, noslip): it pushes and never pulls; the axis and a symmetry plane mirror the
+   body itself and carry tension */
+static inline PetscBool CsphBCRigid(CsphBCType b)
+{
+  return (b == CSPH_BC_WALL || b == CSPH_BC_NOSLIP) ? PETSC_TRUE : PETSC_FALSE;
+}
+
 /* -csph_domain and -csph_bc_*; the axis side comes from the geometry */
 PETSC_EXTERN PetscErrorCode CsphDomainSetFromOptions(MPI_Comm comm, const CsphGeometry *geom, CsphDomain *d);
 

@@ -288,7 +288,7 @@ static inline void MusclStress(const ForceCtx *ctx, const CsphStressGrad *ga, co
 
 static inline PetscBool WallGhost(const ForceCtx *ctx, const CsphPart *p)
 {
-  return (PetscBool)(p->src >= ctx->nreal && ctx->mbc[p->src] != CSPH_BC_AXIS && ctx->mbc[p->src] != CSPH_BC_SYMMETRY);
+  return (PetscBool)(p->src >= ctx->nreal && CsphBCRigid((CsphBCType)ctx->mbc[p->src]));
 }
 
 /* MUSCL and/or correction (eqs. 15-17). muscl, kgc are compile-time constants at the call
