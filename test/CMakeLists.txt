@@ -149,6 +149,16 @@ set_tests_properties(paraview_verney PROPERTIES FIXTURES_REQUIRED verney)
 add_test(NAME interface_steel_pmma COMMAND ${PY} ${SRC}/test/check_interface.py $<TARGET_FILE:csph_exe>
          ${SRC}/cases/interface_steel_pmma.opts ${CMAKE_BINARY_DIR}/test-output/interface 0.02)
 
+# a TNT detonation, programmed burn + JWL (issue 15): piston-supported, the plateau is the CJ state
+# (measured -0.08 % in P, -0.01 % in rho at dx 0.25 mm, -0.06 %/-0.02 % at 0.125 mm; bound 1 %, the
+# issue asks 5 %); the front within 2 dx and a gauge in the plateau; charge at rest on the wall, the
+# wall plateau against the CJ isentrope's (measured -0.20 %, -0.11 % at 0.125 mm; bound 1 %)
+add_test(NAME detonation_cj COMMAND ${PY} ${SRC}/test/check_detonation.py $<TARGET_FILE:csph_exe>
+         ${SRC}/cases/detonation_planar.opts ${CMAKE_BINARY_DIR}/test-output/detonation_cj 0.01)
+add_test(NAME detonation_wall COMMAND ${PY} ${SRC}/test/check_detonation.py $<TARGET_FILE:csph_exe>
+         ${SRC}/cases/detonation_planar.opts ${CMAKE_BINARY_DIR}/test-output/detonation_wall 0.01
+         -csph_body0_velocity 0,0)
+
 # two tin droplets colliding head-on (issue 13), reduced (dx 50 um, to 3 us): the harmonic scheme
 # keeps total z-momentum and energy to round-off over the run (measured 2e-16 and 6e-15 at 25 um
 # over 10 us; bounds 1e-13 and 1e-12, round-off of a few thousand steps); parshikov2000 does not

@@ -89,6 +89,20 @@ for eos, keys in [("tait", ["rho0", "B", "n"]), ("miegruneisen", ["rho0", "c0", 
         numeric(f"-csph_material_gas_{k}", pre=("-csph_material_gas_eos", eos))
     if eos != "jwl":  # JWL products carry no tension: no cut-off option
         numeric("-csph_material_gas_pcut", valid=("zero", "negative"), pre=("-csph_material_gas_eos", eos))
+# the programmed burn of an explosive (issue 15)
+JWL = ("-csph_material_gas_eos", "jwl", "-csph_material_gas_burn_point", "0,0")
+for k in ["burn_speed", "burn_pcj", "burn_width"]:
+    numeric(f"-csph_material_gas_{k}", pre=JWL)
+rows += [(list(JWL) + ["-csph_material_gas_burn_pcj", "1e12"], "-csph_material_gas_burn_pcj", 1, True),
+         (list(JWL) + ["-csph_material_gas_burn_plane", "2"], "-csph_material_gas_burn_plane", 1, True),
+         (["-csph_material_gas_eos", "jwl", "-csph_material_gas_burn_point", "0,nan"], "-csph_material_gas_burn_point", 1, True),
+         (["-csph_material_gas_eos", "jwl", "-csph_material_gas_burn_point", "0,0,0"], "-csph_material_gas_burn_point", 1, True),
+         (["-csph_material_gas_eos", "jwl", "-csph_material_gas_burn_point"], "-csph_material_gas_burn_point", 1, True),
+         (["-csph_gauges", "0.1,0.01,0.2"], "-csph_gauges", 1, True),
+         (["-csph_gauges", "0.1,inf"], "-csph_gauges", 1, True),
+         (["-csph_gauges"], "-csph_gauges", 1, True)]
+for what in ["nan", "inf", "word", "bare"]:
+    rows.append((["-csph_gauge_p0"] + ([BAD[what]] if BAD[what] else []), "-csph_gauge_p0", 1, True))
 # strength parameters (issue 12): each number of each model, a solid without its modulus, an
 # unknown model, a melting point below room temperature
 SOLID = {"elastic_plastic": ["-csph_material_gas_shear_modulus", "1", "-csph_material_gas_yield", "1"], "johnson_cook": []}

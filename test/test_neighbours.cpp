@@ -77,17 +77,21 @@ std::vector<Image> AllImages(CsphSim *sim)
 }
 
 // Moves particles off the lattice and varies h (through eps) so the search sees every case; with
-// large, one particle in 61 expands 20-fold (h 4.5 times the rest: visited apart by the search),
-// and the particles are redistributed for the new smoothing lengths
-void Jitter(CsphSim *sim, double dx, bool large)
+// mode 1, one particle in 61 expands 4.5-fold (h 2.1 times the rest, all within a factor 4: one
+// grid, those visited apart by the search); with mode 2 h spreads over a factor 5.8 (levels of h; the
+// largest support still well inside the periodic sides);
+// the particles are then redistributed for the new smoothing lengths
+void Jitter(CsphSim *sim, double dx, int mode)
 {
-  State       s = GetState(sim);
+  const bool  large = mode > 0;
+  State       s     = GetState(sim);
   const Slots S(sim);
   for (PetscInt i = 0; i < s.n; i++) {
     PetscReal *x = &s.x[i * S.bs];
     x[S.x] += 0.3 * dx * Hash(Id(sim, i), 5);
     x[S.y] += 0.3 * dx * Hash(Id(sim, i), 6);
-    x[S.eps] = 0.4 * Hash(Id(sim, i), 7) + (large && Id(sim, i) % 61 == 0 ? 3.0 : 0.0);
+    x[S.eps] = mode == 2 ? 1.75 * Hash(Id(sim, i), 7) - 0.75
+                         : 0.4 * Hash(Id(sim, i), 7) + (mode == 1 && Id(sim, i) % 61 == 0 ? 1.5 : 0.0);
   }
   if (large) {
     CsphDeriveCtx dctx;
@@ -106,7 +110,7 @@ TEST_CASE("every pair within the kernel support is visited once (periodic sides,
 {
   const char *kBase =
     " -csph_materials gas -csph_progress 0 -csph_dx 0.02 -csph_nbodies 1 -csph_body0_rho 1 -csph_body0_p 1";
-  for (bool large : {false, true})
+  for (int mode : {0, 1, 2})
     for (const char *scene :
          {" -csph_geometry planar -csph_domain 0,0.4,0,0.3 -csph_bc_xlo periodic -csph_bc_xhi periodic"
           " -csph_bc_ylo wall -csph_bc_yhi wall -csph_body0_box 0,0.4,0,0.3",
@@ -116,7 +120,7 @@ TEST_CASE("every pair within the kernel support is visited once (periodic sides,
           " -csph_bc_yhi periodic -csph_body0_box 0,0.3,0,0.2"}) {
       CsphSim *sim = MakeSim(std::string(kBase) + scene);
       REQUIRE(sim);
-      Jitter(sim, 0.02, large);
+      Jitter(sim, 0.02, mode);
       Rhs(sim); // records, mirrors and cell lists of this state
       Pairs                         visited, expected;
       std::pair<Pairs *, CsphSim *> ctx(&visited, sim);
@@ -138,11 +142,17 @@ TEST_CASE("every pair within the kernel support is visited once (periodic sides,
       std::sort(expected.begin(), expected.end());
       long long nv = (long long)visited.size(), ne = (long long)expected.size(), dup = 0;
       for (size_t q = 1; q < visited.size(); q++) dup += visited[q] == visited[q - 1];
-      INFO(scene << (large ? " (a few large h)" : "") << ": " << nv << " visits, " << ne << " pairs by brute force, "
-                 << dup << " duplicates, " << sim->rhs.cl.nlarge << " large records");
-      long long tot[2] = {ne, (long long)sim->rhs.cl.nlarge}; // over all ranks: one may own nothing
-      MPI_Allreduce(MPI_IN_PLACE, tot, 2, MPI_LONG_LONG, MPI_SUM, PETSC_COMM_WORLD);
-      if (large) CHECK(tot[1] > 0); // the second phase of the search was exercised
+      INFO(scene << (mode == 1   ? " (a few large h)"
+                     : mode == 2 ? " (h over a factor 5.8)"
+                                 : "")
+                 << ": " << nv << " visits, " << ne << " pairs by brute force, " << dup << " duplicates, "
+                 << sim->rhs.cl.nlarge << " large records, " << sim->rhs.cl.nlev << " levels");
+      long long tot[3] = {ne, (long long)sim->rhs.cl.nlarge, (long long)sim->rhs.cl.nlev}; // one rank may own nothing
+      MPI_Allreduce(MPI_IN_PLACE, tot, 3, MPI_LONG_LONG, MPI_SUM, PETSC_COMM_WORLD);
+      if (mode == 1) CHECK(tot[1] > 0); // the second phase of the one-grid search was exercised
+      int size;
+      MPI_Comm_size(PETSC_COMM_WORLD, &size);
+      CHECK((tot[2] > size) == (mode == 2)); // levels of h exactly when h spans more than a factor 4
       CHECK(dup == 0);
       CHECK(visited == expected);
       CHECK(tot[0] > 0);

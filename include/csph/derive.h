@@ -18,6 +18,7 @@ typedef struct {
   PetscReal *G;      /* shear modulus (0 for a fluid), set only if the state carries stress */
   PetscReal *vm;     /* von Mises stress (snapshots of solids) */
   PetscReal *T;      /* temperature of the strength model (snapshots of solids; 0 without one) */
+  PetscReal *burn;   /* burn fraction of explosives (0 for inert materials) */
   CsphPart  *rec;    /* pair records (allocated with CsphViewReserve(..., PETSC_TRUE)) */
   PetscInt  *matidx; /* particles grouped by material */
   PetscInt   matstart[CSPH_MAX_MATERIALS + 1];
@@ -30,6 +31,7 @@ typedef struct {
   const CsphMaterials   *mats;
   const CsphStateLayout *layout;
   PetscReal              eta, h_max, axis_zone, axis_blend;
+  PetscReal              t; /* time of the state (a programmed burn's fraction depends on it) */
 } CsphDeriveCtx;
 
 PETSC_EXTERN PetscErrorCode CsphViewReserve(CsphView *v, PetscInt n, PetscBool records);
@@ -41,11 +43,16 @@ PETSC_EXTERN void CsphDeriveDensityEnergy(const CsphStateLayout *L, PetscInt n, 
 PETSC_EXTERN void CsphDeriveEOS(const CsphMaterials *mats, PetscInt n, const PetscInt *mat, CsphView *v);
 /* Solids: shear modulus G of each particle, and c raised to the longitudinal sound speed
    c_l^2 = c^2 + 4G/(3 rho) (the impedance of the normal contact problem and the CFL speed) */
-PETSC_EXTERN void      CsphDeriveStrength(const CsphMaterials *mats, const CsphStateLayout *L, const PetscReal *st,
-                                          CsphView *v);
-PETSC_EXTERN void      CsphDeriveRecords(const CsphStateLayout *L, PetscInt n, const PetscReal *st, const CsphView *v,
-                                         const PetscInt *mat, CsphPart *rec);
-PETSC_EXTERN void      CsphDeriveMeasures(const CsphGeometry *geom, PetscInt n, const PetscReal *mass, CsphPart *rec);
+PETSC_EXTERN void CsphDeriveStrength(const CsphMaterials *mats, const CsphStateLayout *L, const PetscReal *st,
+                                     CsphView *v);
+/* Explosives: the burn fraction F at time t, and P = F P_eos in the view and records of a programmed burn
+   (after the smoothing lengths: the front is some h wide); c is left unscaled (the unreacted charge is
+   as stiff to the contact solver as its products) */
+PETSC_EXTERN void CsphDeriveBurn(const CsphMaterials *mats, PetscReal t, const PetscReal *tl, const PetscReal *rho0,
+                                 CsphView *v, CsphPart *rec);
+PETSC_EXTERN void CsphDeriveRecords(const CsphStateLayout *L, PetscInt n, const PetscReal *st, const CsphView *v,
+                                    const PetscInt *mat, CsphPart *rec);
+PETSC_EXTERN void CsphDeriveMeasures(const CsphGeometry *geom, PetscInt n, const PetscReal *mass, CsphPart *rec);
 PETSC_EXTERN PetscReal CsphDeriveSmoothing(const CsphGeometry *geom, PetscReal eta, PetscReal h_max, PetscInt n,
                                            CsphPart *rec);
 /* Local index of the lowest-id inadmissible particle among the first n (-1: none): rho > 0,

@@ -5,6 +5,7 @@
 #define CSPH_EOS_H
 #include <petscsys.h>
 #include <csph/options.h>
+#include <csph/dim.h>
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -30,12 +31,36 @@ typedef struct {
   PetscErrorCode (*destroy)(CsphMaterial *m);
 } CsphEOSOps;
 
+/* How an explosive's products appear (set by its EOS's options; docs/method-notes.md 14): inert (not
+   an explosive), at once (the whole charge is products of the unreacted density and the detonation
+   energy at t = 0), or a programmed burn: a front spreading from a point (or a plane normal to axis
+   `plane`) at the detonation speed D lights each particle at t_l = |x0 - point| / D (x0 its initial
+   position), and its pressure is F P_eos with the burn fraction
+   F = max((t - t_l) D / (width h), (1 - V) / (1 - V_CJ)) clipped to [0, 1], V = rho0 / rho: the
+   second term (Wilkins' beta burn) burns what the front compresses before its light time, so that
+   the charge never carries a compression no pressure resists; V_CJ = 1 - P_CJ / (rho0 D^2). */
+typedef enum { CSPH_BURN_INERT = 0, CSPH_BURN_INSTANT = 1, CSPH_BURN_PROGRAMMED = 2 } CsphBurnMode;
+typedef struct {
+  CsphBurnMode mode;
+  PetscReal    point[CSPH_DIM], speed, width, vcj;
+  PetscInt     plane; /* -1: a point */
+} CsphBurn;
+
 struct CsphMaterial {
   char       name[CSPH_NAME_LEN];
   char       eos[CSPH_NAME_LEN]; /* registered name of the EOS */
   CsphEOSOps ops;
   void      *data; /* the EOS's parameters */
+  CsphBurn   burn;
 };
+
+/* Burn fraction F at time t of a particle lit at t_l with smoothing length h and V = rho0/rho (programmed burn) */
+static inline PetscReal CsphBurnFraction(const CsphBurn *b, PetscReal t, PetscReal tl, PetscReal h, PetscReal V)
+{
+  const PetscReal Ft = (t - tl) * b->speed / (b->width * h), Fv = (1.0 - V) / (1.0 - b->vcj);
+  const PetscReal F = Ft > Fv ? Ft : Fv;
+  return F < 0 ? 0.0 : (F > 1 ? 1.0 : F);
+}
 
 PETSC_EXTERN PetscFunctionList CsphEOSList;
 PETSC_EXTERN PetscErrorCode    CsphEOSRegisterAll(void);
@@ -55,6 +80,11 @@ PETSC_EXTERN PetscErrorCode CsphMaterialOptionReal(PetscOptionItems *, const Csp
                                                    const char *help, PetscReal def, PetscReal *v, CsphRange range);
 #define CsphMaterialReal(m, key, help, def, v, range) \
   CsphMaterialOptionReal(PetscOptionsObject, m, key, help, def, v, range)
+/* An explosive's -csph_material_<name>_burn_point, _burn_plane, _burn_speed, _burn_pcj (defaults D, P_CJ),
+   _burn_width: a programmed burn if the point is given, else products at once (inside SetFromOptions;
+   rho0 the unreacted density) */
+PETSC_EXTERN PetscErrorCode CsphMaterialBurnOptions(PetscOptionItems *, CsphMaterial *m, PetscReal rho0, PetscReal D,
+                                                    PetscReal Pcj);
 /* Scalar convenience for tests and set-up */
 PETSC_EXTERN void CsphMaterialEval(const CsphMaterial *m, PetscReal rho, PetscReal e, PetscReal *P, PetscReal *c);
 

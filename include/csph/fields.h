@@ -65,7 +65,15 @@ typedef enum {
 /* The table and its length; the fields a swarm holds come first, in this order. */
 PETSC_EXTERN const CsphField CsphFields[];
 PETSC_EXTERN const PetscInt  CsphNFields;
-enum { CSPH_FLD_STATE = 0, CSPH_FLD_MASS, CSPH_FLD_RHO0, CSPH_FLD_MATERIAL, CSPH_FLD_ID, CSPH_NSWARMFIELDS };
+enum {
+  CSPH_FLD_STATE = 0,
+  CSPH_FLD_MASS,
+  CSPH_FLD_RHO0,
+  CSPH_FLD_MATERIAL,
+  CSPH_FLD_ID,
+  CSPH_FLD_LIGHT,
+  CSPH_NSWARMFIELDS
+};
 
 /* Components of a field in a run whose state has block size bs */
 static inline PetscInt CsphFieldComponents(const CsphField *f, PetscInt bs)

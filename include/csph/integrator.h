@@ -31,6 +31,7 @@ typedef struct {
   PetscReal     *good; /* the last good state: checked, start of the current step */
   PetscInt       good_cap;
   CsphView       view;         /* the step check's own derived fields */
+  PetscInt       nview;        /* of this many particles */
   PetscReal      dt_cfl, hmax; /* from the last check */
   CsphCheck      check;        /* of the last checked state */
   CsphFailure    fail;         /* which particle, when check != CSPH_CHECK_OK */

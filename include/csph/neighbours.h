@@ -8,7 +8,10 @@
 extern "C" {
 #endif
 
-typedef struct {
+#define CSPH_MAX_LEVELS 12
+
+typedef struct CsphCellList CsphCellList;
+struct CsphCellList {
   PetscReal lo[CSPH_DIM], size;
   PetscInt  nc[CSPH_DIM];
   PetscInt *start; /* ncell + 1 offsets into the sorted order */
@@ -26,7 +29,19 @@ typedef struct {
   PetscInt   npair, cap_pair, cap_pt;
   PetscInt  *pair; /* 2 npair sorted record indices (i, j) */
   PetscReal *pt;   /* work: x and h of each sorted record, and 1 for a ghost */
-} CsphCellList;
+  /* levels of h (CsphCellListBuildLevels): when the smoothing lengths span more than a factor 4,
+     the records are sorted by level (h within a factor 2: hmax 2^-(l+1) < h <= hmax 2^-l, the last
+     level taking the rest), each level on its own grid of cells sized for its h, so a graded
+     lattice or a few particles of a large h keep the search O(N) (none is "large" then) */
+  PetscInt      nlev;
+  PetscInt      off[CSPH_MAX_LEVELS + 1]; /* sorted records of level l: [off[l], off[l+1]) */
+  PetscReal     hlev[CSPH_MAX_LEVELS];    /* the largest h level l may hold */
+  CsphCellList *lev;                      /* its grid (of its records, positions relative to off[l]) */
+  PetscInt      cap_work;
+  PetscReal    *wx;   /* work: positions of one level */
+  PetscInt64   *wkey; /* work: keys of one level */
+  PetscInt     *widx; /* work: record of each position of one level */
+};
 
 /* Bins n points (x[i*stride + d]) into cells of side `size` on a grid anchored at the origin,
    and orders each cell by key (when given). With the same keys on every rank, the pair loop
@@ -35,6 +50,11 @@ typedef struct {
 PETSC_EXTERN PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride,
                                               PetscReal size, const PetscInt64 *key);
 PETSC_EXTERN PetscErrorCode CsphCellListDestroy(CsphCellList *cl);
+/* Sorts n records (x[i*stride + d], h[i*stride], keys) by level of h, then by cell of their
+   level's grid (cells of side support hmax 2^-l, anchored at the origin, each ordered by key). */
+PETSC_EXTERN PetscErrorCode CsphCellListBuildLevels(CsphCellList *cl, PetscInt n, const PetscReal *x,
+                                                    const PetscReal *h, PetscInt stride, PetscReal support,
+                                                    PetscReal hmax, PetscInt nlev, const PetscInt64 *key);
 /* Marks the sorted records (h[k * stride], k < n) with h > hlarge as large. */
 PETSC_EXTERN PetscErrorCode CsphCellListLarge(CsphCellList *cl, PetscInt n, const PetscReal *h, PetscInt stride,
                                               PetscReal hlarge);

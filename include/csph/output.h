@@ -7,6 +7,7 @@
 #ifndef CSPH_OUTPUT_H
 #define CSPH_OUTPUT_H
 #include <csph/derive.h>
+#include <csph/gauges.h>
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -44,6 +45,7 @@ typedef struct {
   double        rss0;                  /* resident set size (bytes) when the run started */
   CsphView      view;                  /* derived fields of the snapshots */
   PetscReal     derr_worst, derr_time; /* largest |rho/rho_own - 1| of interior particles, when */
+  CsphGauges    gauges;
   PetscLogEvent ev;
 } CsphOutput;
 

@@ -42,6 +42,7 @@ typedef struct {
   PetscInt   cap;
   PetscReal *mass, *rho0;
   PetscInt  *mat, *id;
+  PetscReal *tl; /* light time of a programmed burn (include/csph/eos.h CsphBurn) */
 } CsphConstants;
 /* Where the array of swarm field f sits in CsphConstants (0: not a constant) */
 PETSC_EXTERN const size_t CsphConstantsOffset[CSPH_NSWARMFIELDS];

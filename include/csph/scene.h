@@ -11,8 +11,9 @@ extern "C" {
 
 #define CSPH_MAX_BODIES 32
 
-/* rect: a box; disk: a disk (3-D: a ball); cylinder (3-D): the part of a box within radius of a
-   line along z through centre x,y (a whole cylinder, or a quarter of one with its axis on a box edge) */
+/* rect: a box; disk: a disk (3-D: a ball), or its part inside a box when one is given; cylinder (3-D): the part of a
+   box within radius of a line along z through centre x,y (a whole cylinder, or a quarter of one with its axis on a box
+   edge) */
 typedef enum { CSPH_SHAPE_RECT = 0, CSPH_SHAPE_DISK = 1, CSPH_SHAPE_CYLINDER = 2 } CsphShape;
 typedef enum { CSPH_LATTICE_SQUARE = 0, CSPH_LATTICE_HEX = 1 } CsphLattice;
 PETSC_EXTERN const char *CsphShapeNames[];
@@ -33,6 +34,8 @@ typedef struct {
   PetscReal pulse[4];                   /* velocity pulse along x: amplitude, centre, width, component */
   PetscReal mode[3];                    /* standing velocity mode along x: amplitude, wavelength, component */
   PetscInt  ncut, cut[CSPH_MAX_BODIES]; /* earlier bodies cut out of this one (a gas around a disk) */
+  PetscBool clip;                       /* disk: only its part inside box */
+  PetscReal grade[3];                   /* graded lattice (2-D rect): centre x, y and radius R0 (R0 = 0: none) */
 } CsphBody;
 
 typedef struct {

@@ -9,7 +9,8 @@
    rho0 1630, A 371.21 GPa, B 3.231 GPa, R1 4.15, R2 0.95, w 0.30 (CJ point 21 GPa at D = 6930 m/s:
    the set meets the CJ condition c = D - u to 2e-4, test_units.cpp). Far expanded, P -> w rho e, an
    ideal gas of gamma = 1 + w: its shock slope (gamma + 1)/2 = (2 + w)/2 for the two-shock
-   impedance, and the lowest pressure 0. */
+   impedance, and the lowest pressure 0. Products appear at once, or by a programmed burn from
+   -csph_material_<m>_burn_point at _burn_speed (TNT: D = 6930 m/s, P_CJ = 21 GPa, the same source). */
 #include <csph/eos.h>
 #include <csph/options.h>
 
@@ -69,6 +70,7 @@ static PetscErrorCode SetFromOptions(PetscOptionItems *PetscOptionsObject, CsphM
   PetscCall(CsphMaterialReal(m, "R1", "JWL: R1", 4.15, &d->R1, CSPH_POSITIVE));
   PetscCall(CsphMaterialReal(m, "R2", "JWL: R2", 0.95, &d->R2, CSPH_POSITIVE));
   PetscCall(CsphMaterialReal(m, "omega", "JWL: Grueneisen coefficient omega", 0.30, &d->w, CSPH_POSITIVE));
+  PetscCall(CsphMaterialBurnOptions(PetscOptionsObject, m, d->rho0, 6930.0, 21e9));
   PetscFunctionReturn(0);
 }
 

@@ -40,6 +40,36 @@ PetscErrorCode CsphMaterialOptionReal(PetscOptionItems *PetscOptionsObject, cons
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode CsphMaterialBurnOptions(PetscOptionItems *PetscOptionsObject, CsphMaterial *m, PetscReal rho0,
+                                       PetscReal D, PetscReal Pcj)
+{
+  char      opt[128];
+  PetscInt  n = CSPH_DIM;
+  PetscBool set;
+  CsphBurn *b = &m->burn;
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_material_%s_burn_point", m->name));
+  PetscCall(CsphOptionsRealArray(opt, "Detonation point x,y (r,z) of a programmed burn (none: products at once)",
+                                 b->point, 0, &n, CSPH_ANY, &set));
+  b->mode = set ? CSPH_BURN_PROGRAMMED : CSPH_BURN_INSTANT;
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_material_%s_burn_plane", m->name));
+  PetscCall(CsphOptionsInt(opt, "Burn from the plane through the point normal to this axis (-1: from the point)", -1,
+                           &b->plane, -1, CSPH_DIM - 1, NULL));
+  PetscCall(
+    CsphMaterialReal(m, "burn_speed", "Detonation speed D of the programmed burn", D, &b->speed, CSPH_POSITIVE));
+  PetscCall(CsphMaterialReal(m, "burn_pcj", "CJ pressure (the compression that burns: V_CJ = 1 - P_CJ/(rho0 D^2))", Pcj,
+                             &Pcj, CSPH_POSITIVE));
+  b->vcj = 1.0 - Pcj / (rho0 * b->speed * b->speed);
+  CsphRequire(PetscOptionsObject->comm, b->vcj > 0,
+              "-csph_material_%s_burn_pcj: P_CJ = %g is not below rho0 D^2 = %g (the CJ volume would be %g)", m->name,
+              (double)Pcj, (double)(rho0 * b->speed * b->speed), (double)b->vcj);
+  /* two smoothing lengths: about the width SPH gives a shock, so the burn does not outrun it */
+  PetscCall(
+    CsphMaterialReal(m, "burn_width", "Width of the burn front in smoothing lengths", 2.0, &b->width, CSPH_POSITIVE));
+  PetscFunctionReturn(0);
+}
+
 void CsphMaterialEval(const CsphMaterial *m, PetscReal rho, PetscReal e, PetscReal *P, PetscReal *c)
 {
   PetscInt zero = 0;
@@ -75,6 +105,7 @@ PetscErrorCode CsphMaterialsSetFromOptions(MPI_Comm comm, PetscReal shock_s, Csp
       CsphInputError(comm, "-csph_materials: name '%s' longer than %d characters", names[i], (int)sizeof(m->name) - 1);
     PetscCall(PetscStrncpy(m->name, names[i], sizeof(m->name)));
     PetscCall(PetscFree(names[i]));
+    PetscCall(PetscMemzero(&m->burn, sizeof(m->burn))); /* inert unless its EOS says otherwise */
     for (PetscInt j = 0; j < i; j++)
       if (!strcmp(ms->mat[j].name, m->name))
         CsphInputError(comm, "-csph_materials: material '%s' declared twice", m->name);

@@ -153,13 +153,16 @@ PetscErrorCode CsphIntegratorDestroy(CsphIntegrator *ti)
 PetscErrorCode CsphStepCheck(CsphIntegrator *ti, const CsphDeriveCtx *dctx, const CsphDomain *dom, PetscInt n,
                              const PetscReal *X, const CsphConstants *k, PetscReal t)
 {
-  PetscReal lo = PETSC_MAX_REAL, hmax, v[2];
-  PetscInt  bad, at = -1;
-  PetscBool any;
+  PetscReal     lo = PETSC_MAX_REAL, hmax, v[2];
+  PetscInt      bad, at = -1;
+  PetscBool     any;
+  CsphDeriveCtx dc = *dctx;
 
   PetscFunctionBegin;
+  dc.t = t;
   PetscCall(CsphViewReserve(&ti->view, n, PETSC_TRUE));
-  CsphDerive(dctx, n, n, X, k, &ti->view, ti->view.rec, &hmax, &bad);
+  ti->nview = n;
+  CsphDerive(&dc, n, n, X, k, &ti->view, ti->view.rec, &hmax, &bad);
   ti->check = CSPH_CHECK_OK;
   PetscCall(CsphFailureAgree(ti->comm, dctx->layout, bad, X, &ti->view, k->id, t, NULL, &ti->fail, &any));
   if (any) {

@@ -49,6 +49,7 @@ PetscErrorCode CsphOutputSetFromOptions(MPI_Comm comm, PetscReal t_end, CsphOutp
               (double)CSPH_MAX_OUTPUTS, (double)t_end);
   PetscCall(CsphOptionsPath("-csph_restart", "Checkpoint file to continue from (the case options must be given too)",
                             "", o->restart, sizeof(o->restart), NULL));
+  PetscCall(CsphGaugesSetFromOptions(PetscOptionsObject, comm, &o->gauges));
   PetscOptionsEnd();
   PetscFunctionReturn(0);
 }
@@ -58,6 +59,7 @@ PetscErrorCode CsphOutputDestroy(CsphOutput *o)
   PetscFunctionBegin;
   if (o->diag) fclose(o->diag);
   o->diag = NULL;
+  PetscCall(CsphGaugesDestroy(&o->gauges));
   PetscCall(PetscFree(o->snap_times));
   PetscCall(CsphViewDestroy(&o->view));
   PetscFunctionReturn(0);
@@ -187,6 +189,7 @@ PetscErrorCode CsphOutputPrepare(CsphOutput *o, PetscBool restarted, const CsphL
       fputs(kHeader, o->diag);
     }
   }
+  PetscCall(CsphGaugesPrepare(&o->gauges, o->comm, o->outdir));
   PetscFunctionReturn(0);
 }
 
@@ -247,6 +250,7 @@ PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const Pet
   long long              stp = step;
   PetscReal              hmax;
   CsphConstants          k;
+  CsphDeriveCtx          dc;
 
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(o->ev, 0, 0, 0, 0));
@@ -256,7 +260,9 @@ PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const Pet
   for (PetscInt f = 0; f < CSPH_NSWARMFIELDS; f++)
     if (CsphConstantsOffset[f]) *CsphConstantsArray(&k, f) = sw[f];
   PetscCall(CsphViewReserve(&o->view, n, PETSC_TRUE));
-  CsphDerive(dctx, n, 0, rows, &k, &o->view, o->view.rec, &hmax, &bad);
+  dc   = *dctx;
+  dc.t = t;
+  CsphDerive(&dc, n, 0, rows, &k, &o->view, o->view.rec, &hmax, &bad);
   {
     /* the evolved density against the density of the particles' own volume */
     PetscReal worst = 0.0;
@@ -400,10 +406,12 @@ PetscErrorCode CsphOutputFinish(CsphOutput *o, const CsphRunSummary *s)
     fprintf(f,
             "  \"density_error_worst\": %.6e,\n  \"density_error_worst_time\": %.9g,\n  "
             "\"particle_steps_per_second_per_core\": %.6e,\n  \"peak_rss_bytes\": %.0f,\n  \"bytes_per_particle\": "
-            "%.1f\n}\n",
+            "%.1f",
             (double)o->derr_worst, (double)o->derr_time,
             s->wall > 0 ? (double)s->particles * s->steps_segment / (s->wall * o->nranks) : 0.0, mem[1],
             mem[0] / (double)s->particles);
+    CsphGaugesJSON(&o->gauges, f);
+    fprintf(f, "\n}\n");
     fclose(f);
   }
   PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename %s", tmp);

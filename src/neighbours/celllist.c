@@ -25,6 +25,7 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
     for (int d = 0; d < CSPH_DIM; d++) lo[d] = hi[d] = 0;
   if (!(size > 0)) size = 1.0;
   cl->size = size;
+  cl->nlev = 1;
   for (int d = 0; d < CSPH_DIM; d++) {
     const PetscReal nd = PetscFloorReal((hi[d] - PetscFloorReal(lo[d] / size) * size) / size) + 1;
     /* particles spread over more than 1e8 kernel supports: no list of cells can hold that */
@@ -74,6 +75,51 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
       }
     }
   }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CsphCellListBuildLevels(CsphCellList *cl, PetscInt n, const PetscReal *x, const PetscReal *h,
+                                       PetscInt stride, PetscReal support, PetscReal hmax, PetscInt nlev,
+                                       const PetscInt64 *key)
+{
+  PetscInt cnt[CSPH_MAX_LEVELS + 1];
+
+  PetscFunctionBegin;
+  nlev = PetscMax(1, PetscMin(nlev, CSPH_MAX_LEVELS));
+  if (!cl->lev) PetscCall(PetscCalloc1(CSPH_MAX_LEVELS, &cl->lev));
+  if (n > cl->cap_n) {
+    PetscCall(PetscFree2(cl->order, cl->cell));
+    cl->cap_n = n + n / 8 + 64;
+    PetscCall(PetscMalloc2(cl->cap_n, &cl->order, cl->cap_n, &cl->cell));
+  }
+  if (n > cl->cap_work) {
+    PetscCall(PetscFree3(cl->wx, cl->wkey, cl->widx));
+    cl->cap_work = n + n / 8 + 64;
+    PetscCall(PetscMalloc3(CSPH_DIM * cl->cap_work, &cl->wx, cl->cap_work, &cl->wkey, cl->cap_work, &cl->widx));
+  }
+  PetscCall(PetscArrayzero(cnt, CSPH_MAX_LEVELS + 1));
+  for (PetscInt i = 0; i < n; i++) { /* cl->cell holds the level of each record here */
+    const PetscReal q = PetscLog2Real(hmax / h[i * stride]);
+    cl->cell[i]       = q > 0 ? PetscMin(nlev - 1, (PetscInt)q) : 0;
+    cnt[cl->cell[i] + 1]++;
+  }
+  cl->off[0] = 0;
+  for (PetscInt l = 0; l < nlev; l++) cl->off[l + 1] = cl->off[l] + cnt[l + 1];
+  for (PetscInt l = 0; l < nlev; l++) {
+    PetscInt m  = 0;
+    cl->hlev[l] = hmax * PetscPowReal(2.0, -(PetscReal)l);
+    for (PetscInt i = 0; i < n; i++)
+      if (cl->cell[i] == l) {
+        for (int d = 0; d < CSPH_DIM; d++) cl->wx[CSPH_DIM * m + d] = x[i * stride + d];
+        if (key) cl->wkey[m] = key[i];
+        cl->widx[m++] = i;
+      }
+    PetscCall(CsphCellListBuild(&cl->lev[l], m, cl->wx, CSPH_DIM, support * cl->hlev[l], key ? cl->wkey : NULL));
+    for (PetscInt p = 0; p < m; p++) cl->order[cl->off[l] + p] = cl->widx[cl->lev[l].order[p]];
+  }
+  cl->nlev   = nlev;
+  cl->size   = support * hmax;
+  cl->nlarge = 0;
   PetscFunctionReturn(0);
 }
 
@@ -158,12 +204,12 @@ static const PetscInt HalfStencil[NHALF][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0}
                                                {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
 #endif
 
-static void WalkGrid(const CsphCellList *cl, const PetscReal *pt, PairSink *s, PetscBool large)
+static void WalkGrid(const CsphCellList *cl, PetscInt off, const PetscReal *pt, PairSink *s, PetscBool large)
 {
   PetscInt ncell = 1;
   for (int d = 0; d < CSPH_DIM; d++) ncell *= cl->nc[d];
   for (PetscInt c = 0; c < ncell; c++) {
-    const PetscInt i0 = cl->start[c], i1 = cl->start[c + 1];
+    const PetscInt i0 = off + cl->start[c], i1 = off + cl->start[c + 1];
     if (i0 == i1) continue;
     PetscInt idx[CSPH_DIM], rem = c;
     for (int d = 0; d < CSPH_DIM; d++) {
@@ -178,7 +224,7 @@ static void WalkGrid(const CsphCellList *cl, const PetscReal *pt, PairSink *s, P
         ok               = j >= 0 && j < cl->nc[d];
         cn               = cn * cl->nc[d] + j;
       }
-      if (ok) CellPairs(pt, i0, i1, cl->start[cn], cl->start[cn + 1], PETSC_FALSE, s, large, cl->hlarge);
+      if (ok) CellPairs(pt, i0, i1, off + cl->start[cn], off + cl->start[cn + 1], PETSC_FALSE, s, large, cl->hlarge);
     }
   }
 }
@@ -187,33 +233,57 @@ static void WalkGrid(const CsphCellList *cl, const PetscReal *pt, PairSink *s, P
    records, then each large record in sorted order with the ordinary ones within its own reach
    (cells in walk order) and with the large ones after it. The order in which a particle meets
    its pairs is then the same on every rank, as with the grid alone. */
+/* Record i with the records of grid g (sorted positions off + its own) in the cells within R of it,
+   in walk order; with hl > 0 only those of h <= hl. */
+static void ReachPairs(const CsphCellList *g, PetscInt off, const PetscReal *pt, PetscInt i, PetscReal R, PetscReal hl,
+                       PairSink *s)
+{
+  const PetscReal *a = &pt[PT_STRIDE * i];
+  PetscInt         lo[CSPH_DIM], hi[CSPH_DIM], span = 1;
+  for (int d = 0; d < CSPH_DIM; d++) {
+    lo[d] = PetscMax(0, (PetscInt)PetscFloorReal((a[d] - R - g->lo[d]) / g->size));
+    hi[d] = PetscMin(g->nc[d] - 1, (PetscInt)PetscFloorReal((a[d] + R - g->lo[d]) / g->size));
+    span *= hi[d] >= lo[d] ? hi[d] - lo[d] + 1 : 0;
+  }
+  for (PetscInt sp = 0; sp < span; sp++) {
+    PetscInt c = 0, rem = sp, idx[CSPH_DIM];
+    for (int d = 0; d < CSPH_DIM; d++) {
+      idx[d] = lo[d] + rem % (hi[d] - lo[d] + 1);
+      rem /= hi[d] - lo[d] + 1;
+    }
+    for (int d = CSPH_DIM - 1; d >= 0; d--) c = c * g->nc[d] + idx[d];
+    for (PetscInt j = off + g->start[c]; j < off + g->start[c + 1]; j++)
+      if (hl <= 0 || pt[PT_STRIDE * j + CSPH_DIM] <= hl) Candidate(pt, i, j, s);
+  }
+}
+
+/* Every pair once. Levels: per level (largest h first) its own pairs on its grid, then each of its
+   records with the records of the finer levels within (h_i + their largest h), from their grids.
+   One level: the grid (cells of side support hlarge) for the pairs of two ordinary records, then
+   each large record in sorted order with the ordinary ones within its own reach (cells in walk
+   order) and with the large ones after it. Either way the order in which a particle meets its
+   pairs is the same on every rank. */
 static void Walk(const CsphCellList *cl, const PetscReal *pt, PairSink *s)
 {
-  if (!cl->nlarge) {
-    WalkGrid(cl, pt, s, PETSC_FALSE);
+  if (cl->nlev > 1) {
+    for (PetscInt l = 0; l < cl->nlev; l++) {
+      WalkGrid(&cl->lev[l], cl->off[l], pt, s, PETSC_FALSE);
+      for (PetscInt i = cl->off[l]; i < cl->off[l + 1]; i++)
+        for (PetscInt m = l + 1; m < cl->nlev; m++)
+          if (cl->off[m + 1] > cl->off[m])
+            ReachPairs(&cl->lev[m], cl->off[m], pt, i, pt[PT_STRIDE * i + CSPH_DIM] + cl->hlev[m], 0.0, s);
+    }
     return;
   }
-  WalkGrid(cl, pt, s, PETSC_TRUE);
+  if (!cl->nlarge) {
+    WalkGrid(cl, 0, pt, s, PETSC_FALSE);
+    return;
+  }
+  WalkGrid(cl, 0, pt, s, PETSC_TRUE);
   for (PetscInt q = 0; q < cl->nlarge; q++) {
-    const PetscInt   i = cl->large[q];
-    const PetscReal *a = &pt[PT_STRIDE * i];
-    PetscInt         lo[CSPH_DIM], hi[CSPH_DIM], span = 1;
-    for (int d = 0; d < CSPH_DIM; d++) { /* the cells within 2 (h_a + hlarge)/2 of a */
-      const PetscReal R = a[CSPH_DIM] + cl->hlarge;
-      lo[d]             = PetscMax(0, (PetscInt)PetscFloorReal((a[d] - R - cl->lo[d]) / cl->size));
-      hi[d]             = PetscMin(cl->nc[d] - 1, (PetscInt)PetscFloorReal((a[d] + R - cl->lo[d]) / cl->size));
-      span *= hi[d] >= lo[d] ? hi[d] - lo[d] + 1 : 0;
-    }
-    for (PetscInt sp = 0; sp < span; sp++) {
-      PetscInt c = 0, rem = sp, idx[CSPH_DIM];
-      for (int d = 0; d < CSPH_DIM; d++) {
-        idx[d] = lo[d] + rem % (hi[d] - lo[d] + 1);
-        rem /= hi[d] - lo[d] + 1;
-      }
-      for (int d = CSPH_DIM - 1; d >= 0; d--) c = c * cl->nc[d] + idx[d];
-      for (PetscInt j = cl->start[c]; j < cl->start[c + 1]; j++)
-        if (pt[PT_STRIDE * j + CSPH_DIM] <= cl->hlarge) Candidate(pt, i, j, s);
-    }
+    const PetscInt i = cl->large[q];
+    /* the cells within 2 (h_a + hlarge)/2 of a */
+    ReachPairs(cl, 0, pt, i, pt[PT_STRIDE * i + CSPH_DIM] + cl->hlarge, cl->hlarge, s);
     for (PetscInt q2 = q + 1; q2 < cl->nlarge; q2++) Candidate(pt, i, cl->large[q2], s);
   }
 }
@@ -259,5 +329,9 @@ PetscErrorCode CsphCellListDestroy(CsphCellList *cl)
   PetscCall(PetscFree(cl->start));
   PetscCall(PetscFree2(cl->order, cl->cell));
   cl->cap_cells = cl->cap_n = 0;
+  for (PetscInt l = 0; cl->lev && l < CSPH_MAX_LEVELS; l++) PetscCall(CsphCellListDestroy(&cl->lev[l]));
+  PetscCall(PetscFree(cl->lev));
+  PetscCall(PetscFree3(cl->wx, cl->wkey, cl->widx));
+  cl->cap_work = 0;
   PetscFunctionReturn(0);
 }

@@ -157,7 +157,7 @@ static PetscErrorCode CheckCount(MPI_Comm comm, const char *opt, PetscInt got, P
                  opt, nmin, nmax, got);
 }
 
-#define CSPH_MAX_ARRAY 64
+#define CSPH_MAX_ARRAY 192
 
 PetscErrorCode CsphOptionsRealArray_Private(PetscOptionItems *PetscOptionsObject, const char *opt, const char *help,
                                             PetscReal *v, PetscInt nmin, PetscInt *n, CsphRange r, PetscBool *set)

@@ -16,6 +16,8 @@ const CsphField CsphFields[] = {
    CSPH_FIELD_F_HALO | CSPH_FIELD_F_CHECKPOINT | CSPH_FIELD_F_SNAPSHOT, CSPH_PARITY_SCALAR},
   {"id", 1, PETSC_INT, CSPH_H5_INT64, CSPH_AT_SWARM, 0,
    CSPH_FIELD_F_HALO | CSPH_FIELD_F_CHECKPOINT | CSPH_FIELD_F_SNAPSHOT, CSPH_PARITY_SCALAR},
+  {"light_time", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_SWARM, 0, CSPH_FIELD_F_HALO | CSPH_FIELD_F_CHECKPOINT,
+   CSPH_PARITY_SCALAR},
   {"position", CSPH_NCOMP_DIM, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_STATE, 0, CSPH_FIELD_F_SNAPSHOT, CSPH_PARITY_VECTOR},
   {"velocity", CSPH_NCOMP_DIM, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_STATE, 1, CSPH_FIELD_F_SNAPSHOT, CSPH_PARITY_VECTOR},
   {"density", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_VIEW, offsetof(CsphView, rho), CSPH_FIELD_F_SNAPSHOT,
@@ -34,12 +36,18 @@ const CsphField CsphFields[] = {
    CSPH_FIELD_F_SNAPSHOT | CSPH_FIELD_F_SOLID, CSPH_PARITY_SCALAR},
   {"temperature", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_VIEW, offsetof(CsphView, T),
    CSPH_FIELD_F_SNAPSHOT | CSPH_FIELD_F_SOLID, CSPH_PARITY_SCALAR},
+  {"burn_fraction", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_VIEW, offsetof(CsphView, burn), CSPH_FIELD_F_SNAPSHOT,
+   CSPH_PARITY_SCALAR},
   {"rank", 1, PETSC_INT, CSPH_H5_INT32, CSPH_AT_RANK, 0, CSPH_FIELD_F_SNAPSHOT, CSPH_PARITY_SCALAR},
 };
 const PetscInt CsphNFields = (PetscInt)(sizeof(CsphFields) / sizeof(CsphFields[0]));
 
-const size_t CsphConstantsOffset[CSPH_NSWARMFIELDS] = {0, offsetof(CsphConstants, mass), offsetof(CsphConstants, rho0),
-                                                       offsetof(CsphConstants, mat), offsetof(CsphConstants, id)};
+const size_t CsphConstantsOffset[CSPH_NSWARMFIELDS] = {0,
+                                                       offsetof(CsphConstants, mass),
+                                                       offsetof(CsphConstants, rho0),
+                                                       offsetof(CsphConstants, mat),
+                                                       offsetof(CsphConstants, id),
+                                                       offsetof(CsphConstants, tl)};
 
 PetscErrorCode CsphConstantsReserve(CsphConstants *k, PetscInt n)
 {

@@ -9,7 +9,7 @@ PetscErrorCode CsphViewReserve(CsphView *v, PetscInt n, PetscBool records)
   v->cap = n + n / 8 + 64;
   PetscCall(
     PetscMalloc6(v->cap, &v->rho, v->cap, &v->e, v->cap, &v->P, v->cap, &v->c, v->cap, &v->matidx, v->cap, &v->derr));
-  PetscCall(PetscMalloc3(v->cap, &v->G, v->cap, &v->vm, v->cap, &v->T));
+  PetscCall(PetscMalloc4(v->cap, &v->G, v->cap, &v->vm, v->cap, &v->T, v->cap, &v->burn));
   if (records) PetscCall(PetscMalloc1(v->cap, &v->rec));
   PetscFunctionReturn(0);
 }
@@ -18,7 +18,7 @@ PetscErrorCode CsphViewDestroy(CsphView *v)
 {
   PetscFunctionBegin;
   if (v->cap) PetscCall(PetscFree6(v->rho, v->e, v->P, v->c, v->matidx, v->derr));
-  if (v->cap) PetscCall(PetscFree3(v->G, v->vm, v->T));
+  if (v->cap) PetscCall(PetscFree4(v->G, v->vm, v->T, v->burn));
   PetscCall(PetscFree(v->rec));
   v->cap = 0;
   PetscFunctionReturn(0);
@@ -73,6 +73,25 @@ void CsphDeriveStrength(const CsphMaterials *mats, const CsphStateLayout *L, con
     }
   }
 }
+void CsphDeriveBurn(const CsphMaterials *mats, PetscReal t, const PetscReal *tl, const PetscReal *rho0, CsphView *v,
+                    CsphPart *rec)
+{
+  for (PetscInt m = 0; m < mats->nmat; m++) {
+    const CsphBurn *b   = &mats->mat[m].burn;
+    const PetscInt *idx = v->matidx + v->matstart[m], nm = v->matstart[m + 1] - v->matstart[m];
+    for (PetscInt k = 0; k < nm; k++) {
+      const PetscInt i = idx[k];
+      if (b->mode != CSPH_BURN_PROGRAMMED) {
+        v->burn[i] = b->mode == CSPH_BURN_INSTANT ? 1.0 : 0.0;
+        continue;
+      }
+      v->burn[i] = CsphBurnFraction(b, t, tl[i], rec[i].h, rho0[i] / v->rho[i]);
+      v->P[i] *= v->burn[i];
+      rec[i].P = v->P[i];
+    }
+  }
+}
+
 /* Position, velocity, rho, P, impedance Z = rho c, index and material of each record. */
 void CsphDeriveRecords(const CsphStateLayout *L, PetscInt n, const PetscReal *st, const CsphView *v,
                        const PetscInt *mat, CsphPart *rec)
@@ -139,6 +158,7 @@ void CsphDerive(const CsphDeriveCtx *ctx, PetscInt n, PetscInt nown, const Petsc
   CsphDeriveRecords(ctx->layout, n, st, v, k->mat, rec);
   CsphDeriveMeasures(ctx->geom, n, k->mass, rec);
   *hmax = CsphDeriveSmoothing(ctx->geom, ctx->eta, ctx->h_max, n, rec);
+  CsphDeriveBurn(ctx->mats, ctx->t, k->tl, k->rho0, v, rec);
   ctx->geom->axis_weight(ctx->scheme, ctx->axis_zone, ctx->axis_blend, n, rec);
   *bad = CsphDeriveFirstInadmissible(ctx->layout, nown, st, v, rec, k->id);
 }

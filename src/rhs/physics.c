@@ -116,4 +116,5 @@ void CsphPhysicsDeriveCtx(const CsphPhysics *ph, const CsphStateLayout *L, CsphD
   ctx->h_max      = ph->h_max;
   ctx->axis_zone  = ph->axis_zone;
   ctx->axis_blend = ph->axis_blend;
+  ctx->t          = 0.0;
 }

@@ -194,6 +194,7 @@ static PetscErrorCode Prepare(CsphRHS *r, const PetscReal *X, PetscBool *ok)
   PetscCall(PetscLogEventEnd(r->ev.halo, 0, 0, 0, 0));
   PetscCall(PetscLogEventBegin(r->ev.derive, 0, 0, 0, 0));
   CsphPhysicsDeriveCtx(ph, L, &dctx);
+  dctx.t = r->t;
   CsphDerive(&dctx, n + nh, n, r->st, &r->k, &r->view, r->rec.p, &hmax, &bad);
   r->rec.nown  = n;
   r->rec.nhalo = nh;
@@ -224,10 +225,10 @@ static PetscErrorCode Prepare(CsphRHS *r, const PetscReal *X, PetscBool *ok)
    then the h above which that few lie, on a grid of quarter octaves below the largest, and those
    particles are visited apart (CsphCellWalk). Global, from a histogram of the owned particles. */
 #define CSPH_HBINS 64
-static PetscErrorCode SearchH(CsphRHS *r, PetscReal *href)
+static PetscErrorCode SearchH(CsphRHS *r, PetscReal *href, PetscInt *nlev)
 {
   PetscInt64 hist[CSPH_HBINS], total = 0, above = 0;
-  PetscInt   k;
+  PetscInt   k, kmax = 0;
 
   PetscFunctionBegin;
   PetscCall(PetscArrayzero(hist, CSPH_HBINS));
@@ -236,7 +237,13 @@ static PetscErrorCode SearchH(CsphRHS *r, PetscReal *href)
     hist[PetscMin(CSPH_HBINS - 1, (PetscInt)PetscMax(0.0, q))]++;
   }
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, hist, CSPH_HBINS, MPIU_INT64, MPI_SUM, r->comm));
-  for (k = 0; k < CSPH_HBINS; k++) total += hist[k];
+  for (k = 0; k < CSPH_HBINS; k++) {
+    total += hist[k];
+    if (hist[k]) kmax = k;
+  }
+  /* smoothing lengths over more than a factor 4 (a graded lattice, a shocked or expanding gas): one
+     grid per factor 2 of h (the last bin holds h below hmax 2^-16: those share the finest level) */
+  *nlev = kmax >= 8 ? PetscMin(CSPH_MAX_LEVELS, kmax / 4 + 1) : 1;
   /* the lowest edge hmax 2^(-k/4) above which no more than the few lie, and not all of them (a
      scene of a handful of particles has no "rest" to size the cells for otherwise) */
   for (k = 0; k < CSPH_HBINS - 1 && above + hist[k] <= PetscMax(16, total / 50) && above + hist[k] < total; k++)
@@ -369,12 +376,19 @@ PetscErrorCode CsphRHSNeighbours(CsphRHS *r)
 {
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(r->ev.neigh, 0, 0, 0, 0));
-  PetscReal href;
-  PetscCall(SearchH(r, &href));
-  PetscCall(CsphCellListBuild(&r->cl, r->rec.n, &r->rec.p[0].x[0], (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal)),
-                              r->ph->kernel.support * href, r->rec.key));
-  for (PetscInt k = 0; k < r->rec.n; k++) r->ps[k] = r->rec.p[r->cl.order[k]];
-  PetscCall(CsphCellListLarge(&r->cl, r->rec.n, &r->ps[0].h, (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal)), href));
+  const PetscInt stride = (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal));
+  PetscReal      href;
+  PetscInt       nlev;
+  PetscCall(SearchH(r, &href, &nlev));
+  if (nlev > 1) {
+    PetscCall(CsphCellListBuildLevels(&r->cl, r->rec.n, &r->rec.p[0].x[0], &r->rec.p[0].h, stride,
+                                      r->ph->kernel.support, r->hmax, nlev, r->rec.key));
+    for (PetscInt k = 0; k < r->rec.n; k++) r->ps[k] = r->rec.p[r->cl.order[k]];
+  } else {
+    PetscCall(CsphCellListBuild(&r->cl, r->rec.n, &r->rec.p[0].x[0], stride, r->ph->kernel.support * href, r->rec.key));
+    for (PetscInt k = 0; k < r->rec.n; k++) r->ps[k] = r->rec.p[r->cl.order[k]];
+    PetscCall(CsphCellListLarge(&r->cl, r->rec.n, &r->ps[0].h, stride, href));
+  }
   PetscCall(CsphCellListPairs(&r->cl, r->rec.n, r->ps, r->rec.nown));
   PetscCall(PetscLogEventEnd(r->ev.neigh, 0, 0, 0, 0));
   PetscFunctionReturn(0);

@@ -56,7 +56,62 @@ PetscBool CsphBodyContains(const CsphBody *b, const PetscReal x[CSPH_DIM])
   }
   PetscReal d[CSPH_DIM];
   for (int k = 0; k < CSPH_DIM; k++) d[k] = x[k] - b->centre[k];
+  for (int k = 0; k < CSPH_DIM && b->clip; k++)
+    if (!(x[k] >= b->box[2 * k] && x[k] < b->box[2 * k + 1])) return PETSC_FALSE;
   return CsphDot(d, d) < b->radius * b->radius ? PETSC_TRUE : PETSC_FALSE;
+}
+
+/* The graded lattice (2-D): square shells |x - c|_inf = R about the centre. Out to R0 they are the
+   square lattice of spacing dx anchored at the centre (shell k: R = (k + 1/2) dx, in each quadrant
+   k + 1 points on the side x = R, corner included, and k on the side y = R); beyond R0 the shells
+   keep the count of the shell at R0 while their width grows as dx R / R0 (R_{k+1} edges grow by
+   1 + dx / R0), so the spacing grows alike along and across them, without a seam at R0, and the
+   points nearest the lines through the centre along x and y stay half a spacing from them (an axis
+   or a mirror there sees the lattice it expects). Each point stands for its share of the shell's
+   area (docs/method-notes.md 14). Bodies that share the centre and R0 share the lattice: a charge
+   and the air around it fit together. Appends the points of body b. */
+static PetscErrorCode GradedPoints(const CsphBody *b, PetscInt *n, PetscInt *cap, PetscReal **pts)
+{
+  const PetscReal *c = b->grade, R0 = b->grade[2];
+  const PetscInt   K  = PetscMax(1, (PetscInt)round(R0 / b->dx));
+  const PetscReal  dr = R0 / K, a = dr / R0;
+  PetscReal        Rmax = 0.0;
+
+  PetscFunctionBegin;
+  if (b->shape == CSPH_SHAPE_DISK)
+    Rmax = PetscMax(PetscAbsReal(b->centre[0] - c[0]), PetscAbsReal(b->centre[1] - c[1])) + b->radius;
+  else
+    for (int i = 0; i < 2; i++)
+      for (int j = 0; j < 2; j++)
+        Rmax = PetscMax(Rmax, PetscMax(PetscAbsReal(b->box[i] - c[0]), PetscAbsReal(b->box[2 + j] - c[1])));
+  for (PetscInt k = 0;; k++) {
+    const PetscReal E  = k < K ? k * dr : R0 * PetscPowReal(1 + a, (PetscReal)(k - K));
+    const PetscReal E1 = k < K ? (k + 1) * dr : E * (1 + a), R = 0.5 * (E + E1);
+    const PetscInt  m  = k < K ? k + 1 : K; /* points on the side x = R of a quadrant, corner included */
+    const PetscReal sp = R / (m - 0.5), A = (E1 * E1 - E * E) / (2 * m - 1);
+    if (E >= Rmax) break;
+    for (PetscInt q = 0; q < 4 * (2 * m - 1); q++) { /* quadrant, then the side x = R, then y = R */
+      const PetscInt  quad = q / (2 * m - 1), j = q % (2 * m - 1);
+      const PetscReal sx = quad & 1 ? -1.0 : 1.0, sy = quad & 2 ? -1.0 : 1.0;
+      PetscReal       x[CSPH_DIM];
+      x[0] = c[0] + sx * (j < m ? R : (j - m + 0.5) * sp);
+      x[1] = c[1] + sy * (j < m ? (j + 0.5) * sp : R);
+      if (!CsphBodyContains(b, x)) continue;
+      if (*n == *cap) {
+        PetscReal *p;
+        *cap = 2 * *cap + 1024;
+        PetscCall(PetscMalloc1((CSPH_DIM + 1) * *cap, &p));
+        PetscCall(PetscArraycpy(p, *pts, (CSPH_DIM + 1) * *n));
+        PetscCall(PetscFree(*pts));
+        *pts = p;
+      }
+      (*pts)[(CSPH_DIM + 1) * *n]     = x[0];
+      (*pts)[(CSPH_DIM + 1) * *n + 1] = x[1];
+      (*pts)[(CSPH_DIM + 1) * *n + 2] = A;
+      (*n)++;
+    }
+  }
+  PetscFunctionReturn(0);
 }
 
 /* Lattice points of a body and the measure each stands for. Rectangles are tiled exactly
@@ -101,11 +156,14 @@ PetscErrorCode CsphBodyLattice(const CsphBody *b, CsphLattice lat, PetscInt *n, 
       if (CsphDot(r, r) >= b->radius * b->radius) continue;
     }
     if (b->shape == CSPH_SHAPE_CYLINDER && !(AxisDist2(b, x) < b->radius * b->radius)) continue;
+    if (!CsphBodyContains(b, x)) continue;
+    if (b->grade[2] > 0) break; /* the square shells instead */
     for (int d = 0; d < CSPH_DIM; d++) (*pts)[(CSPH_DIM + 1) * k + d] = x[d];
     (*pts)[(CSPH_DIM + 1) * k + CSPH_DIM] = A;
     k++;
   }
   *n = k;
+  if (b->grade[2] > 0) PetscCall(GradedPoints(b, n, &total, pts));
   PetscFunctionReturn(0);
 }
 
@@ -136,6 +194,15 @@ static PetscErrorCode BodySetFromOptions(PetscOptionItems *PetscOptionsObject, M
       CsphRequire(comm, !set || b->box[2 * d + 1] > b->box[2 * d], "%s: empty rectangle", opt);
     CsphRequire(comm, !(geom->axis && set && b->box[0] < 0), "%s: r0 = %g < 0 in axisymmetric geometry", opt,
                 (double)b->box[0]);
+  }
+  b->clip = PETSC_FALSE;
+  if (b->shape == CSPH_SHAPE_DISK) {
+    nv = 2 * CSPH_DIM;
+    OPT("box");
+    PetscCall(CsphOptionsRealArray(opt, "Disk: keep only its part inside this box x0,x1,y0,y1 (,z0,z1)", b->box, 0, &nv,
+                                   CSPH_ANY, &b->clip));
+    for (int d = 0; d < CSPH_DIM; d++)
+      CsphRequire(comm, !b->clip || b->box[2 * d + 1] > b->box[2 * d], "%s: empty box", opt);
   }
   if (b->shape != CSPH_SHAPE_RECT) {
     const PetscBool cyl = (PetscBool)(b->shape == CSPH_SHAPE_CYLINDER);
@@ -201,6 +268,16 @@ static PetscErrorCode BodySetFromOptions(PetscOptionItems *PetscOptionsObject, M
               "%s: expected amplitude, wavelength (> 0), component (0 or 1)", opt);
   OPT("dx");
   PetscCall(CsphOptionsReal(opt, "Particle spacing of this body", sc->dx, &b->dx, CSPH_POSITIVE, NULL));
+  b->grade[2] = 0;
+  nv          = 3;
+  OPT("grade");
+  PetscCall(
+    CsphOptionsRealArray(opt, "Graded lattice: square shells about x,y, spacing dx out to R0, dx R/R0 beyond: x,y,R0",
+                         b->grade, 0, &nv, CSPH_ANY, &set));
+  CsphRequire(comm, !set || (CSPH_DIM == 2 && b->shape != CSPH_SHAPE_CYLINDER), "%s: the graded lattice is 2-D", opt);
+  CsphRequire(comm, !set || b->grade[2] >= 4 * b->dx, "%s: R0 = %g must be at least 4 particle spacings (%g)", opt,
+              (double)b->grade[2], (double)(4 * b->dx));
+  CsphRequire(comm, !set || sc->lattice == CSPH_LATTICE_SQUARE, "%s: a graded lattice starts from the square one", opt);
   /* a body thinner than its spacing would get particles of a vanishing volume and h */
   for (int d = 0; d < CSPH_DIM && b->shape != CSPH_SHAPE_DISK && box_set; d++)
     CsphRequire(comm, b->box[2 * d + 1] - b->box[2 * d] >= b->dx,
@@ -296,6 +373,15 @@ static void InitialState(const CsphBody *b, const CsphMaterials *mats, const Csp
   *mass = rho * A * geom->measure(x);
 }
 
+/* when a programmed burn's front, spreading from its point at the detonation speed, reaches x */
+static PetscReal LightTime(const CsphBurn *b, const PetscReal x[CSPH_DIM])
+{
+  PetscReal d[CSPH_DIM];
+  if (b->mode != CSPH_BURN_PROGRAMMED) return 0.0;
+  for (int k = 0; k < CSPH_DIM; k++) d[k] = b->plane < 0 || b->plane == k ? x[k] - b->point[k] : 0.0;
+  return PetscSqrtReal(CsphDot(d, d)) / b->speed;
+}
+
 PetscErrorCode CsphSceneGenerate(MPI_Comm comm, const CsphScene *sc, const CsphGeometry *geom,
                                  const CsphMaterials *mats, const CsphDomain *dom, CsphParticles *P)
 {
@@ -357,6 +443,7 @@ PetscErrorCode CsphSceneGenerate(MPI_Comm comm, const CsphScene *sc, const CsphG
         ((PetscReal *)f[CSPH_FLD_RHO0])[k]    = body->rho;
         ((PetscInt *)f[CSPH_FLD_MATERIAL])[k] = body->material;
         ((PetscInt *)f[CSPH_FLD_ID])[k]       = gid;
+        ((PetscReal *)f[CSPH_FLD_LIGHT])[k]   = LightTime(&mats->mat[body->material].burn, x);
         k++;
       }
       gid++;

@@ -31,6 +31,15 @@ static PetscErrorCode Diagnostics(CsphSim *sim, PetscReal dt)
   PetscFunctionReturn(0);
 }
 
+/* A gauge reading from the records the last step check derived (owned particles, before any migration) */
+static PetscErrorCode Gauges(CsphSim *sim)
+{
+  PetscFunctionBegin;
+  PetscCall(
+    CsphGaugesRecord(&sim->out.gauges, sim->comm, &sim->ph.kernel, sim->ti.nview, sim->ti.view.rec, sim->ti.loop.t));
+  PetscFunctionReturn(0);
+}
+
 /* A snapshot of the state rows (NULL: the swarm's), with the density of the particles' own volume */
 static PetscErrorCode Snapshot(CsphSim *sim, const PetscReal *rows, PetscReal t, PetscInt step)
 {
@@ -207,9 +216,11 @@ static PetscErrorCode AfterStep(CsphSim *sim, PetscReal t0, PetscLogDouble *last
   const PetscReal eps = 1e-12 * ti->t_end;
 
   PetscFunctionBegin;
+  PetscCall(Gauges(sim));
   PetscCall(Diagnostics(sim, L->t - t0));
   if (L->t >= L->t_out - eps || L->t >= ti->t_end - eps) {
     PetscCall(Snapshot(sim, NULL, L->t, L->step));
+    if (sim->out.gauges.csv) fflush(sim->out.gauges.csv);
     while (L->t_out <= L->t + eps) L->t_out += sim->out.output_dt; /* not clipped to t_end: a restart may go further */
   }
   if (sim->out.checkpoint_dt > 0 && L->t >= L->t_ck - eps) {
@@ -238,6 +249,7 @@ PetscErrorCode CsphSimRun(CsphSim *sim, PetscBool *failed)
   ti->step0 = L->step;
   ti->t0    = L->t;
   PetscCall(PetscLogStagePush(sim->st_run));
+  PetscCall(Gauges(sim));
   if (!ti->restarted) {
     PetscCall(Snapshot(sim, NULL, L->t, L->step));
     PetscCall(Diagnostics(sim, 0.0));
