@@ -140,7 +140,8 @@ PetscErrorCode CsphBodyLattice(const CsphBody *b, CsphLattice lat, PetscInt *n, 
     total *= nc[d];
   }
   for (int d = 0; d < CSPH_DIM; d++) A = d ? A * s[d] : s[d];
-  PetscCall(PetscMalloc1((CSPH_DIM + 1) * total, pts));
+  if (b->grade[2] > 0) total = 0; /* the square shells instead */
+  PetscCall(PetscMalloc1((CSPH_DIM + 1) * total + 1, pts));
   for (PetscInt c = 0; c < total; c++) {
     PetscInt  idx[CSPH_DIM], rem = c;
     PetscReal x[CSPH_DIM];
@@ -157,7 +158,6 @@ PetscErrorCode CsphBodyLattice(const CsphBody *b, CsphLattice lat, PetscInt *n, 
     }
     if (b->shape == CSPH_SHAPE_CYLINDER && !(AxisDist2(b, x) < b->radius * b->radius)) continue;
     if (!CsphBodyContains(b, x)) continue;
-    if (b->grade[2] > 0) break; /* the square shells instead */
     for (int d = 0; d < CSPH_DIM; d++) (*pts)[(CSPH_DIM + 1) * k + d] = x[d];
     (*pts)[(CSPH_DIM + 1) * k + CSPH_DIM] = A;
     k++;
