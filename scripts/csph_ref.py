@@ -297,6 +297,19 @@ def radial_reference(rho_in, p_in, rho_out, p_out, gamma, r0, t, rmax=1.0,
 # ---------------------------------------------------------------------------
 
 
+# Kingery-Bulmash peak incident overpressure of a free-air TNT burst (docs/materials.md: Kingery &
+# Bulmash, ARBRL-TR-02555, 1984; the polynomial of Swisdak, DTIC ADA526744, 1994; 0.0531 <= Z <= 40)
+_KB_K = (-0.214362789151, 1.35034249993)
+_KB_C = (2.611368669, -1.69012801396, 0.00804973591951, 0.336743114941, -0.00516226351334, -0.0809228619888,
+         -0.00478507266747, 0.00793030472242, 0.0007684469735)
+
+
+def kingery_bulmash(Z):
+    """peak incident overpressure (Pa) at scaled distance Z = R / W^(1/3) (m/kg^(1/3)); 935 kPa at Z = 1"""
+    U = _KB_K[0] + _KB_K[1] * np.log10(Z)
+    return 1e3 * 10 ** sum(c * U**i for i, c in enumerate(_KB_C))
+
+
 def parse_reference(s):
     """'kind:k1=v1,k2=v2,...' -> (kind, {k: float}).  ValueError if malformed."""
     if not s or ":" not in s:

@@ -18,9 +18,8 @@ if len(sys.argv) < 5:
     sys.exit(__doc__)
 exe, case, out, tol = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
-K0, K1 = -0.214362789151, 1.35034249993  # Kingery-Bulmash incident overpressure (docs/materials.md)
-C = [2.611368669, -1.69012801396, 0.00804973591951, 0.336743114941, -0.00516226351334, -0.0809228619888,
-     -0.00478507266747, 0.00793030472242, 0.0007684469735]
+from csph_ref import kingery_bulmash  # noqa: E402
+
 reduced = ["-csph_domain", "0,1.2,0,1.2", "-csph_body1_box", "0,1.2,0,1.2", "-csph_dx", "0.01875", "-csph_gauges",
            "0.70711,0.70711", "-csph_t_end", "1.2e-3", "-csph_snapshots", "2", "-csph_progress", "0"]
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
@@ -33,8 +32,7 @@ with h5py.File(os.path.join(out, "snap_0000.h5")) as f:
     W = 2 * f["mass"][:][f["material"][:] == 0].sum()
 g = run["gauges"][0]
 Z = math.hypot(*g["x"]) / W ** (1 / 3)
-U = K0 + K1 * math.log10(Z)
-kb = 1e3 * 10 ** sum(c * U**i for i, c in enumerate(C))
+kb = kingery_bulmash(Z)
 err = g["peak_overpressure"] / kb - 1
 print(f"W {W:.4f} kg, Z {Z:.3f}: peak {g['peak_overpressure'] / 1e3:.1f} kPa against Kingery-Bulmash {kb / 1e3:.1f} "
       f"({err:+.1%}); arrival {g['arrival'] * 1e3:.3f} ms, peak at {g['t_peak'] * 1e3:.3f} ms, positive impulse "

@@ -105,17 +105,17 @@ PetscErrorCode CsphCellListBuildLevels(CsphCellList *cl, PetscInt n, const Petsc
   }
   cl->off[0] = 0;
   for (PetscInt l = 0; l < nlev; l++) cl->off[l + 1] = cl->off[l] + cnt[l + 1];
+  for (PetscInt l = 0; l < nlev; l++) cnt[l] = cl->off[l];
+  for (PetscInt i = 0; i < n; i++) cl->widx[cnt[cl->cell[i]]++] = i; /* records by level, in order */
   for (PetscInt l = 0; l < nlev; l++) {
-    PetscInt m  = 0;
+    const PetscInt m = cl->off[l + 1] - cl->off[l], *idx = cl->widx + cl->off[l];
     cl->hlev[l] = hmax * PetscPowReal(2.0, -(PetscReal)l);
-    for (PetscInt i = 0; i < n; i++)
-      if (cl->cell[i] == l) {
-        for (int d = 0; d < CSPH_DIM; d++) cl->wx[CSPH_DIM * m + d] = x[i * stride + d];
-        if (key) cl->wkey[m] = key[i];
-        cl->widx[m++] = i;
-      }
+    for (PetscInt p = 0; p < m; p++) {
+      for (int d = 0; d < CSPH_DIM; d++) cl->wx[CSPH_DIM * p + d] = x[idx[p] * stride + d];
+      if (key) cl->wkey[p] = key[idx[p]];
+    }
     PetscCall(CsphCellListBuild(&cl->lev[l], m, cl->wx, CSPH_DIM, support * cl->hlev[l], key ? cl->wkey : NULL));
-    for (PetscInt p = 0; p < m; p++) cl->order[cl->off[l] + p] = cl->widx[cl->lev[l].order[p]];
+    for (PetscInt p = 0; p < m; p++) cl->order[cl->off[l] + p] = idx[cl->lev[l].order[p]];
   }
   cl->nlev   = nlev;
   cl->size   = support * hmax;

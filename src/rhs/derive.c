@@ -79,13 +79,13 @@ void CsphDeriveBurn(const CsphMaterials *mats, PetscReal t, const PetscReal *tl,
   for (PetscInt m = 0; m < mats->nmat; m++) {
     const CsphBurn *b   = &mats->mat[m].burn;
     const PetscInt *idx = v->matidx + v->matstart[m], nm = v->matstart[m + 1] - v->matstart[m];
+    if (b->mode != CSPH_BURN_PROGRAMMED) {
+      for (PetscInt k = 0; k < nm; k++) v->burn[idx[k]] = b->mode == CSPH_BURN_INSTANT ? 1.0 : 0.0;
+      continue;
+    }
     for (PetscInt k = 0; k < nm; k++) {
       const PetscInt i = idx[k];
-      if (b->mode != CSPH_BURN_PROGRAMMED) {
-        v->burn[i] = b->mode == CSPH_BURN_INSTANT ? 1.0 : 0.0;
-        continue;
-      }
-      v->burn[i] = CsphBurnFraction(b, t, tl[i], rec[i].h, rho0[i] / v->rho[i]);
+      v->burn[i]       = CsphBurnFraction(b, t, tl[i], rec[i].h, rho0[i] / v->rho[i]);
       v->P[i] *= v->burn[i];
       rec[i].P = v->P[i];
     }
