@@ -159,6 +159,14 @@ add_test(NAME detonation_wall COMMAND ${PY} ${SRC}/test/check_detonation.py $<TA
          ${SRC}/cases/detonation_planar.opts ${CMAKE_BINARY_DIR}/test-output/detonation_wall 0.01
          -csph_body0_velocity 0,0)
 
+# uniaxial compaction of sand (issue 15): P-alpha + Drucker-Prager onto a wall. Every particle's
+# pressure on the model's own loading/unloading curves to 1e-9; the plateau against the jump conditions
+# on the crush curve and the yield cone (measured +0.15 % rho, -0.33 % P, -0.37 % axial stress at dx 0.5 mm
+# and the same at 0.25 mm: the shock's density overshoot of 1.2e-4, locked in by the irreversible crush,
+# unloads along the stiff elastic line; bound 1 %); front speed -0.56 % (bound 2 %)
+add_test(NAME compaction COMMAND ${PY} ${SRC}/test/check_compaction.py $<TARGET_FILE:csph_exe>
+         ${SRC}/cases/compaction_planar.opts ${CMAKE_BINARY_DIR}/test-output/compaction 0.01)
+
 # two tin droplets colliding head-on (issue 13), reduced (dx 50 um, to 3 us): the harmonic scheme
 # keeps total z-momentum and energy to round-off over the run (measured 2e-16 and 6e-15 at 25 um
 # over 10 us; bounds 1e-13 and 1e-12, round-off of a few thousand steps); parshikov2000 does not

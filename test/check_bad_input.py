@@ -84,10 +84,11 @@ numeric("-csph_body1_cut", valid=("zero",))  # cutting body 0 out of body 1 is v
 numeric("-csph_dual_eta", valid=("zero",))  # 0: E - U^2/2 wherever it is not negative
 # the parameters of the condensed-matter EOS (a tension cut-off may be 0 or negative)
 for eos, keys in [("tait", ["rho0", "B", "n"]), ("miegruneisen", ["rho0", "c0", "s", "Gamma0"]),
-                  ("jwl", ["rho0", "A", "B", "R1", "R2", "omega"])]:
+                  ("jwl", ["rho0", "A", "B", "R1", "R2", "omega"]),
+                  ("p_alpha", ["rho0", "rho_solid", "c_solid", "c_porous", "p_crush", "p_solid", "crush_exponent"])]:
     for k in keys:
         numeric(f"-csph_material_gas_{k}", pre=("-csph_material_gas_eos", eos))
-    if eos != "jwl":  # JWL products carry no tension: no cut-off option
+    if eos not in ("jwl", "p_alpha"):  # JWL products carry no tension: no cut-off option
         numeric("-csph_material_gas_pcut", valid=("zero", "negative"), pre=("-csph_material_gas_eos", eos))
 # the programmed burn of an explosive (issue 15)
 JWL = ("-csph_material_gas_eos", "jwl", "-csph_material_gas_burn_point", "0,0")
@@ -112,6 +113,19 @@ for model, keys in [("elastic_plastic", ["shear_modulus", "yield"]),
         numeric(f"-csph_material_gas_{k}", pre=["-csph_material_gas_strength", model] + SOLID[model])
 for k in ["jc_n", "jc_m"]:
     numeric(f"-csph_material_gas_{k}", valid=("zero",), pre=("-csph_material_gas_strength", "johnson_cook"))
+# sand (issue 15): P-alpha crush curve, Drucker-Prager yield
+PA = ["-csph_material_gas_eos", "p_alpha"]
+DP = PA + ["-csph_material_gas_strength", "drucker_prager"]
+for k, valid in [("friction_angle", ()), ("poisson", ()), ("cohesion", ("zero",)), ("yield_max", ("zero",))]:
+    numeric(f"-csph_material_gas_{k}", valid=valid, pre=DP + ["-csph_material_gas_friction_angle", "30", "-csph_material_gas_poisson", "0.3"])
+rows += [
+    (PA + ["-csph_material_gas_p_solid", "1e5"], "-csph_material_gas_p_solid", 1, True),
+    (PA + ["-csph_material_gas_rho_solid", "1000"], "-csph_material_gas_rho0", 1, True),
+    (DP + ["-csph_material_gas_poisson", "0.3"], "-csph_material_gas_friction_angle", 1, True),
+    (DP + ["-csph_material_gas_friction_angle", "30"], "-csph_material_gas_poisson", 1, True),
+    (DP + ["-csph_material_gas_friction_angle", "90", "-csph_material_gas_poisson", "0.3"], "-csph_material_gas_friction_angle", 1, True),
+    (DP + ["-csph_material_gas_friction_angle", "30", "-csph_material_gas_poisson", "0.5"], "-csph_material_gas_poisson", 1, True),
+]
 rows += [
     (["-csph_material_gas_strength", "elastic"], "-csph_material_gas_shear_modulus", 1, True),
     (["-csph_material_gas_strength", "elastic_plastic", "-csph_material_gas_shear_modulus", "1"], "-csph_material_gas_yield", 1, True),

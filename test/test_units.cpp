@@ -351,3 +351,85 @@ TEST_CASE("density diagnostic: zero on a uniform lattice, the deficit of an evol
   }
   CsphSimDestroy(&sim);
 }
+
+TEST_CASE("P-alpha sand: elastic line, crush curve from its formula, elastic unloading, no tension", "[units]")
+{
+  PetscOptionsClear(nullptr);
+  PetscOptionsInsertString(nullptr,
+                           "-csph_materials sand -csph_material_sand_eos p_alpha"); // src/eos/palpha.c defaults
+  CsphMaterials m;
+  REQUIRE(CsphMaterialsSetFromOptions(PETSC_COMM_WORLD, 0.0, &m) == 0);
+  REQUIRE(m.mat[0].ops.compaction);
+  CsphStateNeeds needs;
+  CsphMaterialsStateNeeds(&m, &needs);
+  CHECK(needs.compaction); // the state carries the history
+  const CsphMaterial *s    = &m.mat[0];
+  const double        rho0 = 1674, rhos = 2641, cs = 3723, ce = 265, pe = 1e6, ps = 5e8, n = 3;
+  const double        Ks = rhos * cs * cs, rhoe = rho0 + pe / (ce * ce), ae = rhos * (1 + pe / Ks) / rhoe;
+  auto                Eval = [&](double rho, double rmax, double *P, double *c) {
+    PetscInt zero = 0;
+    double   e    = 0;
+    s->ops.eval(s, 1, &zero, &rho, &e, &rmax, P, c);
+  };
+  double P, c;
+  Eval(1680, 1680, &P, &c); // the elastic line (up to rho_e = 1688.2)
+  CHECK(P == Approx(ce * ce * 6).epsilon(1e-12));
+  CHECK(c == Approx(ce).epsilon(1e-14));
+  // the crush curve: the density its formula gives at P0 must give back P0 (the code inverts it
+  // from a table and Newton steps: exact to round-off), and the sound speed interpolated in alpha
+  for (double P0 : {2e6, 3e7, 1.5e8, 4.9e8}) {
+    const double a = 1 + (ae - 1) * std::pow((ps - P0) / (ps - pe), n), rho = rhos * (1 + P0 / Ks) / a;
+    Eval(rho, rho0, &P, &c);
+    CHECK(P == Approx(P0).epsilon(1e-12));
+    const double cu = cs + (ce - cs) * (a - 1) / (ae - 1);
+    CHECK(c == Approx(cu).epsilon(1e-12));
+    // unloading from there: along c_u^2 down to zero, never into tension; reloading below rho_max too
+    double Pu, cc;
+    Eval(rho - 1.0, rho, &Pu, &cc);
+    CHECK(Pu == Approx(std::fmax(P0 - cu * cu, 0.0)).epsilon(1e-12));
+    CHECK(cc == Approx(cu).epsilon(1e-12));
+    Eval(0.95 * rho0, rho, &Pu, &cc);
+    CHECK(Pu == 0.0);
+  }
+  Eval(rhos * (1 + 6e8 / Ks), rho0, &P, &c); // beyond full compaction: the grains
+  CHECK(P == Approx(6e8).epsilon(1e-12));
+  CHECK(c == Approx(cs).epsilon(1e-12));
+  CHECK(m.pmin[0] == 0.0);
+  CsphMaterialsDestroy(&m);
+  PetscOptionsClear(nullptr);
+  PetscOptionsInsertString(nullptr,
+                           "-csph_materials sand -csph_material_sand_eos p_alpha -csph_material_sand_p_solid 1e5");
+  CHECK(CsphMaterialsSetFromOptions(PETSC_COMM_WORLD, 0.0, &m) == CSPH_ERR_INPUT); // full compaction below the crush
+}
+
+TEST_CASE("Drucker-Prager yield: the Mohr-Coulomb compression meridian, none at P <= 0, G from the Poisson ratio",
+          "[solid][units]")
+{
+  PetscOptionsClear(nullptr);
+  PetscOptionsInsertString(nullptr,
+                           "-csph_materials sand -csph_material_sand_eos p_alpha -csph_material_sand_strength "
+                           "drucker_prager -csph_material_sand_friction_angle 30 -csph_material_sand_poisson 0.25 "
+                           "-csph_material_sand_cohesion 1e4 -csph_material_sand_yield_max 1e8");
+  CsphMaterials m;
+  REQUIRE(CsphMaterialsSetFromOptions(PETSC_COMM_WORLD, 0.0, &m) == 0);
+  const CsphStrength *s = &m.strength[0];
+  REQUIRE(s->ops.moduli);
+  CHECK(s->ops.plastic);
+  PetscReal         G, Y;
+  CsphStrengthState q = {1674, 0, 0, 0, 1e6, 3e9};
+  s->ops.moduli(s, &q, &G, &Y);
+  // phi = 30 degrees: B = 6 sin/(3 - sin) = 1.2, A = 6 k cos/(3 - sin) = 1.2 sqrt(3) k; nu = 1/4: G = 3K/5
+  CHECK(Y == Approx(1.2e6 + 1.2 * std::sqrt(3.0) * 1e4).epsilon(1e-12));
+  CHECK(G == Approx(1.8e9).epsilon(1e-12));
+  q.P = -5e5; // tension: the cohesion only
+  s->ops.moduli(s, &q, &G, &Y);
+  CHECK(Y == Approx(1.2 * std::sqrt(3.0) * 1e4).epsilon(1e-12));
+  q.P = 1e9; // the cap
+  s->ops.moduli(s, &q, &G, &Y);
+  CHECK(Y == 1e8);
+  CsphMaterialsDestroy(&m);
+  PetscOptionsClear(nullptr);
+  PetscOptionsInsertString(nullptr, "-csph_materials sand -csph_material_sand_eos p_alpha -csph_material_sand_strength "
+                                    "drucker_prager -csph_material_sand_poisson 0.25");
+  CHECK(CsphMaterialsSetFromOptions(PETSC_COMM_WORLD, 0.0, &m) == CSPH_ERR_INPUT); // a sand names its friction angle
+}

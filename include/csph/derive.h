@@ -14,6 +14,7 @@ extern "C" {
 typedef struct {
   PetscInt   cap;
   PetscReal *rho, *e, *P, *c;
+  PetscReal *rhomax; /* the largest density reached (compaction EOS; rho where the run carries no history) */
   PetscReal *derr;   /* rho / rho_own - 1 (snapshots: CsphRHSOwnDensity) */
   PetscReal *G;      /* shear modulus (0 for a fluid), set only if the state carries stress */
   PetscReal *vm;     /* von Mises stress (snapshots of solids) */
@@ -39,7 +40,7 @@ PETSC_EXTERN PetscErrorCode CsphViewDestroy(CsphView *v);
 
 /* The steps */
 PETSC_EXTERN void CsphDeriveDensityEnergy(const CsphStateLayout *L, PetscInt n, const PetscReal *st,
-                                          const PetscReal *rho0, PetscReal *rho, PetscReal *e);
+                                          const PetscReal *rho0, PetscReal *rho, PetscReal *e, PetscReal *rhomax);
 PETSC_EXTERN void CsphDeriveEOS(const CsphMaterials *mats, PetscInt n, const PetscInt *mat, CsphView *v);
 /* Solids: shear modulus G of each particle, and c raised to the longitudinal sound speed
    c_l^2 = c^2 + 4G/(3 rho) (the impedance of the normal contact problem and the CFL speed) */
@@ -59,6 +60,14 @@ PETSC_EXTERN PetscReal CsphDeriveSmoothing(const CsphGeometry *geom, PetscReal e
    c^2 >= 0 (the EOS flags c = -1), inside the geometry (r > 0), a finite state */
 PETSC_EXTERN PetscInt CsphDeriveFirstInadmissible(const CsphStateLayout *L, PetscInt n, const PetscReal *st,
                                                   const CsphView *v, const CsphPart *rec, const PetscInt *id);
+
+/* After each accepted step, the history of each particle from the step check's view v: the
+   compaction block takes the largest compaction reached (max(crush, -eps)); the deviatoric stress of
+   every plastic particle is returned to its yield surface (radial return, include/csph/stress.h) and
+   the equivalent plastic strain incremented. The work is already in e (the stress power went there),
+   so nothing else changes. */
+PETSC_EXTERN PetscErrorCode CsphMaterialsAfterStep(const CsphMaterials *m, const CsphStateLayout *L, PetscInt n,
+                                                   PetscReal *st, const PetscInt *mat, const CsphView *v, PetscReal dt);
 
 /* All steps for n particles, of which the first nown are checked; returns the largest h and
    the first inadmissible owned particle (-1: none). rec: v->rec or the caller's records. */

@@ -18,9 +18,11 @@ typedef struct {
   /* reads -csph_material_<name>_* (every option of this EOS, with its default) */
   PetscErrorCode (*setfromoptions)(PetscOptionItems *PetscOptionsObject, CsphMaterial *m);
   /* P and c from rho and specific internal energy e, for the n particles idx[0..n); a state with
-     c^2 < 0 is not admissible and returns c = -1 so the caller can stop the run cleanly */
+     c^2 < 0 is not admissible and returns c = -1 so the caller can stop the run cleanly. rhomax: the
+     largest density each particle has reached (read only by a compaction EOS; rho itself in a run
+     that carries no compaction history) */
   void (*eval)(const CsphMaterial *m, PetscInt n, const PetscInt *idx, const PetscReal *rho, const PetscReal *e,
-               PetscReal *P, PetscReal *c);
+               const PetscReal *rhomax, PetscReal *P, PetscReal *c);
   /* specific internal energy from rho and P (initial conditions) */
   PetscReal (*energy)(const CsphMaterial *m, PetscReal rho, PetscReal P);
   /* the lowest pressure the material carries (0 for a gas, -p_inf for a stiffened gas): the
@@ -29,6 +31,8 @@ typedef struct {
   /* slope s of the shock Hugoniot U_s = c + s u_p, used by the two-shock impedance */
   PetscReal (*shock_slope)(const CsphMaterial *m);
   PetscErrorCode (*destroy)(CsphMaterial *m);
+  /* whether P depends on the compaction history (the state then carries its compaction block) */
+  PetscBool compaction;
 } CsphEOSOps;
 
 /* How an explosive's products appear (set by its EOS's options; docs/method-notes.md 14): inert (not
@@ -70,6 +74,7 @@ PETSC_EXTERN PetscErrorCode CsphEOSCreate_Stiffened(CsphMaterial *m);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_Tait(CsphMaterial *m);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_MieGruneisen(CsphMaterial *m);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_JWL(CsphMaterial *m);
+PETSC_EXTERN PetscErrorCode CsphEOSCreate_PAlpha(CsphMaterial *m);
 
 /* The destroy of an EOS whose data is one PetscMalloc'ed block */
 PETSC_EXTERN PetscErrorCode CsphEOSDestroyData(CsphMaterial *m);
@@ -85,7 +90,7 @@ PETSC_EXTERN PetscErrorCode CsphMaterialOptionReal(PetscOptionItems *, const Csp
    rho0 the unreacted density) */
 PETSC_EXTERN PetscErrorCode CsphMaterialBurnOptions(PetscOptionItems *, CsphMaterial *m, PetscReal rho0, PetscReal D,
                                                     PetscReal Pcj);
-/* Scalar convenience for tests and set-up */
+/* Scalar convenience for tests and set-up (a compaction EOS: on its loading curve, rhomax = rho) */
 PETSC_EXTERN void CsphMaterialEval(const CsphMaterial *m, PetscReal rho, PetscReal e, PetscReal *P, PetscReal *c);
 
 #ifdef __cplusplus

@@ -36,13 +36,6 @@ PETSC_EXTERN PetscErrorCode CsphMaterialsSetFromOptions(MPI_Comm comm, PetscReal
 PETSC_EXTERN PetscErrorCode CsphMaterialsDestroy(CsphMaterials *m);
 /* What the state must carry for these materials (stress slots only if some material has strength) */
 PETSC_EXTERN void CsphMaterialsStateNeeds(const CsphMaterials *m, CsphStateNeeds *needs);
-/* After each accepted step: the deviatoric stress of every plastic particle returned to its
-   yield surface (von Mises radial return, include/csph/stress.h), the equivalent plastic strain
-   incremented; rho and e are the particles' derived density and internal energy (the step check's
-   CsphView). The work is already in e (the stress power went there), so nothing else changes. */
-PETSC_EXTERN PetscErrorCode CsphMaterialsPlasticReturn(const CsphMaterials *m, const CsphStateLayout *L, PetscInt n,
-                                                       PetscReal *st, const PetscInt *mat, const PetscReal *rho,
-                                                       const PetscReal *e, PetscReal dt);
 /* index of a material by name, or a one-line error naming opt */
 PETSC_EXTERN PetscErrorCode CsphMaterialsFind(MPI_Comm comm, const CsphMaterials *m, const char *opt, const char *name,
                                               PetscInt *k);

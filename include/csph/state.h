@@ -29,7 +29,7 @@ typedef enum {
   CSPH_UNIT_NONE
 } CsphUnit;
 
-#define CSPH_MAX_BLOCKS 8
+#define CSPH_MAX_BLOCKS 10
 
 typedef struct {
   const char *name;
@@ -45,6 +45,7 @@ typedef struct {
   PetscInt       stress, nstress; /* deviatoric stress (symmetric, CSPH_NSYM or more): -1, 0 if absent */
   PetscInt       plastic;         /* equivalent plastic strain: -1 if absent */
   PetscInt       eint;            /* tracked internal energy of the dual form: -1 if absent */
+  PetscInt       crush;           /* compaction history log(rho_max/rho0) = max over time of -eps: -1 if absent */
   CsphEnergyForm energy;
   PetscReal      dual_eta; /* dual form: E - |U|^2/2 is used where it is >= dual_eta E */
   PetscInt       nblock;
@@ -55,6 +56,7 @@ typedef struct {
 typedef struct {
   PetscInt  stress; /* components of deviatoric stress (0: no strength anywhere) */
   PetscBool plastic;
+  PetscBool compaction; /* some material's EOS remembers the largest density reached */
 } CsphStateNeeds;
 
 PETSC_EXTERN PetscErrorCode CsphStateLayoutSetUp(CsphStateLayout *L, CsphEnergyForm energy,

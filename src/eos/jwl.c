@@ -28,8 +28,9 @@ static void Cold(const JWL *d, PetscReal V, PetscReal *Pc, PetscReal *VdP)
 }
 
 static void Eval(const CsphMaterial *m, PetscInt n, const PetscInt *idx, const PetscReal *rho, const PetscReal *e,
-                 PetscReal *P, PetscReal *c)
+                 const PetscReal *rhomax, PetscReal *P, PetscReal *c)
 {
+  (void)rhomax;
   const JWL *d = (const JWL *)m->data;
   for (PetscInt k = 0; k < n; k++) {
     const PetscInt i = idx[k];

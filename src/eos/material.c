@@ -14,6 +14,7 @@ PetscErrorCode CsphEOSRegisterAll(void)
   PetscCall(CsphRegister(&CsphEOSList, "tait", CsphEOSCreate_Tait));
   PetscCall(CsphRegister(&CsphEOSList, "miegruneisen", CsphEOSCreate_MieGruneisen));
   PetscCall(CsphRegister(&CsphEOSList, "jwl", CsphEOSCreate_JWL));
+  PetscCall(CsphRegister(&CsphEOSList, "p_alpha", CsphEOSCreate_PAlpha));
   PetscFunctionReturn(0);
 }
 
@@ -73,7 +74,7 @@ PetscErrorCode CsphMaterialBurnOptions(PetscOptionItems *PetscOptionsObject, Csp
 void CsphMaterialEval(const CsphMaterial *m, PetscReal rho, PetscReal e, PetscReal *P, PetscReal *c)
 {
   PetscInt zero = 0;
-  m->ops.eval(m, 1, &zero, &rho, &e, P, c);
+  m->ops.eval(m, 1, &zero, &rho, &e, &rho, P, c);
 }
 
 PetscErrorCode CsphMaterialsSetFromOptions(MPI_Comm comm, PetscReal shock_s, CsphMaterials *ms)
@@ -149,11 +150,13 @@ PetscErrorCode CsphMaterialsDestroy(CsphMaterials *ms)
 
 void CsphMaterialsStateNeeds(const CsphMaterials *ms, CsphStateNeeds *needs)
 {
-  needs->stress  = 0;
-  needs->plastic = PETSC_FALSE;
+  needs->stress     = 0;
+  needs->plastic    = PETSC_FALSE;
+  needs->compaction = PETSC_FALSE;
   for (PetscInt i = 0; i < ms->nmat; i++) {
-    needs->stress  = PetscMax(needs->stress, ms->strength[i].ops.nstress);
-    needs->plastic = (PetscBool)(needs->plastic || ms->strength[i].ops.plastic);
+    needs->stress     = PetscMax(needs->stress, ms->strength[i].ops.nstress);
+    needs->plastic    = (PetscBool)(needs->plastic || ms->strength[i].ops.plastic);
+    needs->compaction = (PetscBool)(needs->compaction || ms->mat[i].ops.compaction);
   }
 }
 

@@ -42,8 +42,9 @@ static void Reference(const MieGruneisen *d, PetscReal eta, PetscReal *PH, Petsc
 }
 
 static void Eval(const CsphMaterial *m, PetscInt n, const PetscInt *idx, const PetscReal *rho, const PetscReal *e,
-                 PetscReal *P, PetscReal *c)
+                 const PetscReal *rhomax, PetscReal *P, PetscReal *c)
 {
+  (void)rhomax;
   const MieGruneisen *d = (const MieGruneisen *)m->data;
   const PetscReal     G = d->g0 * d->rho0;
   for (PetscInt k = 0; k < n; k++) {

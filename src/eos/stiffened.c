@@ -9,8 +9,9 @@ typedef struct {
 } Stiffened;
 
 static void Eval(const CsphMaterial *m, PetscInt n, const PetscInt *idx, const PetscReal *rho, const PetscReal *e,
-                 PetscReal *P, PetscReal *c)
+                 const PetscReal *rhomax, PetscReal *P, PetscReal *c)
 {
+  (void)rhomax;
   const Stiffened *d = (const Stiffened *)m->data;
   const PetscReal  g = d->gamma, gm1 = g - 1.0, pinf = d->pinf;
   for (PetscInt k = 0; k < n; k++) {

@@ -13,8 +13,9 @@ typedef struct {
 } Tait;
 
 static void Eval(const CsphMaterial *m, PetscInt n, const PetscInt *idx, const PetscReal *rho, const PetscReal *e,
-                 PetscReal *P, PetscReal *c)
+                 const PetscReal *rhomax, PetscReal *P, PetscReal *c)
 {
+  (void)rhomax;
   const Tait *d = (const Tait *)m->data;
   (void)e;
   for (PetscInt k = 0; k < n; k++) {

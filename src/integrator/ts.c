@@ -189,6 +189,12 @@ PetscErrorCode CsphStepCheck(CsphIntegrator *ti, const CsphDeriveCtx *dctx, cons
           at = i;
         }
       }
+    /* and leaving the axis: the hoop strain rate U^r/r, integrated explicitly, must change eps by
+       at most C per step (a particle thrown off the axis at r << h expanded 100 % in one step) */
+    if (dctx->geom->axis && p->u[0] > 0 && p->x[0] / p->u[0] < lo) {
+      lo = p->x[0] / p->u[0];
+      at = i;
+    }
   }
   v[0] = lo;
   v[1] = -hmax;

@@ -32,6 +32,7 @@ const CsphField CsphFields[] = {
    CSPH_PARITY_SCALAR},
   {"stress", CSPH_NSYM, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_STATE, 0, CSPH_FIELD_F_SNAPSHOT, CSPH_PARITY_SYMTENSOR},
   {"plastic_strain", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_STATE, 0, CSPH_FIELD_F_SNAPSHOT, CSPH_PARITY_SCALAR},
+  {"compaction", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_STATE, 0, CSPH_FIELD_F_SNAPSHOT, CSPH_PARITY_SCALAR},
   {"von_mises", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_VIEW, offsetof(CsphView, vm),
    CSPH_FIELD_F_SNAPSHOT | CSPH_FIELD_F_SOLID, CSPH_PARITY_SCALAR},
   {"temperature", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_VIEW, offsetof(CsphView, T),
@@ -97,6 +98,7 @@ PetscErrorCode CsphStateLayoutSetUp(CsphStateLayout *L, CsphEnergyForm energy, c
   L->stress   = -1;
   L->plastic  = -1;
   L->eint     = -1;
+  L->crush    = -1;
   L->dual_eta = 1e-3;
   AddBlock(L, "position", CSPH_DIM, CSPH_UNIT_LENGTH, CSPH_PARITY_VECTOR, &L->x);
   AddBlock(L, "velocity", CSPH_DIM, CSPH_UNIT_VELOCITY, CSPH_PARITY_VECTOR, &L->u);
@@ -109,6 +111,7 @@ PetscErrorCode CsphStateLayoutSetUp(CsphStateLayout *L, CsphEnergyForm energy, c
     L->nstress = needs->stress;
   }
   if (needs && needs->plastic) AddBlock(L, "plastic_strain", 1, CSPH_UNIT_STRAIN, CSPH_PARITY_SCALAR, &L->plastic);
+  if (needs && needs->compaction) AddBlock(L, "compaction", 1, CSPH_UNIT_STRAIN, CSPH_PARITY_SCALAR, &L->crush);
   PetscFunctionReturn(0);
 }
 

@@ -9,7 +9,7 @@ PetscErrorCode CsphViewReserve(CsphView *v, PetscInt n, PetscBool records)
   v->cap = n + n / 8 + 64;
   PetscCall(
     PetscMalloc6(v->cap, &v->rho, v->cap, &v->e, v->cap, &v->P, v->cap, &v->c, v->cap, &v->matidx, v->cap, &v->derr));
-  PetscCall(PetscMalloc4(v->cap, &v->G, v->cap, &v->vm, v->cap, &v->T, v->cap, &v->burn));
+  PetscCall(PetscMalloc5(v->cap, &v->G, v->cap, &v->vm, v->cap, &v->T, v->cap, &v->burn, v->cap, &v->rhomax));
   if (records) PetscCall(PetscMalloc1(v->cap, &v->rec));
   PetscFunctionReturn(0);
 }
@@ -18,15 +18,15 @@ PetscErrorCode CsphViewDestroy(CsphView *v)
 {
   PetscFunctionBegin;
   if (v->cap) PetscCall(PetscFree6(v->rho, v->e, v->P, v->c, v->matidx, v->derr));
-  if (v->cap) PetscCall(PetscFree4(v->G, v->vm, v->T, v->burn));
+  if (v->cap) PetscCall(PetscFree5(v->G, v->vm, v->T, v->burn, v->rhomax));
   PetscCall(PetscFree(v->rec));
   v->cap = 0;
   PetscFunctionReturn(0);
 }
 
-/* rho = rho0 exp(-eps); e from the energy slot (E - |U|^2/2 in the total form). */
+/* rho = rho0 exp(-eps); e from the energy slot (E - |U|^2/2 in the total form); rho_max = rho0 exp(crush). */
 void CsphDeriveDensityEnergy(const CsphStateLayout *L, PetscInt n, const PetscReal *st, const PetscReal *rho0,
-                             PetscReal *rho, PetscReal *e)
+                             PetscReal *rho, PetscReal *e, PetscReal *rhomax)
 {
   for (PetscInt i = 0; i < n; i++) {
     const PetscReal *s = &st[i * L->bs];
@@ -36,6 +36,7 @@ void CsphDeriveDensityEnergy(const CsphStateLayout *L, PetscInt n, const PetscRe
     /* E - |U|^2/2 of a cold gas (e = 0) carries the round-off of E's pair sums, of order
        1e-13 |U|^2 after a few steps: below 1e-10 of the kinetic energy it is taken as 0 */
     if (e[i] < 0 && e[i] > -1e-10 * k) e[i] = 0;
+    rhomax[i] = L->crush >= 0 ? rho0[i] * PetscExpReal(s[L->crush]) : rho[i];
   }
 }
 
@@ -50,7 +51,7 @@ void CsphDeriveEOS(const CsphMaterials *mats, PetscInt n, const PetscInt *mat, C
   for (PetscInt i = 0; i < n; i++) v->matidx[pos[mat[i]]++] = i;
   for (PetscInt m = 0; m < mats->nmat; m++) {
     const CsphMaterial *mm = &mats->mat[m];
-    mm->ops.eval(mm, start[m + 1] - start[m], v->matidx + start[m], v->rho, v->e, v->P, v->c);
+    mm->ops.eval(mm, start[m + 1] - start[m], v->matidx + start[m], v->rho, v->e, v->rhomax, v->P, v->c);
   }
 }
 
@@ -65,7 +66,8 @@ void CsphDeriveStrength(const CsphMaterials *mats, const CsphStateLayout *L, con
       PetscReal      G = 0.0, Y;
       if (s->ops.moduli) {
         const PetscReal  *row = &st[i * L->bs];
-        CsphStrengthState q   = {v->rho[i], v->e[i], L->plastic >= 0 ? row[L->plastic] : 0.0, 0.0};
+        CsphStrengthState q   = {v->rho[i], v->e[i], L->plastic >= 0 ? row[L->plastic] : 0.0,
+                                 0.0,       v->P[i], v->rho[i] * v->c[i] * v->c[i]};
         s->ops.moduli(s, &q, &G, &Y);
         if (v->c[i] >= 0) v->c[i] = PetscSqrtReal(v->c[i] * v->c[i] + 4.0 * G / (3.0 * v->rho[i]));
       }
@@ -152,7 +154,7 @@ PetscInt CsphDeriveFirstInadmissible(const CsphStateLayout *L, PetscInt n, const
 void CsphDerive(const CsphDeriveCtx *ctx, PetscInt n, PetscInt nown, const PetscReal *st, const CsphConstants *k,
                 CsphView *v, CsphPart *rec, PetscReal *hmax, PetscInt *bad)
 {
-  CsphDeriveDensityEnergy(ctx->layout, n, st, k->rho0, v->rho, v->e);
+  CsphDeriveDensityEnergy(ctx->layout, n, st, k->rho0, v->rho, v->e, v->rhomax);
   CsphDeriveEOS(ctx->mats, n, k->mat, v);
   CsphDeriveStrength(ctx->mats, ctx->layout, st, v);
   CsphDeriveRecords(ctx->layout, n, st, v, k->mat, rec);

@@ -75,9 +75,14 @@ static inline void PairFactors(const ForceCtx *ctx, const CsphPart *a, const Csp
   *ca                = b->V * Ka * gw;
   *cb                = a->V * Kb * gw;
   if (ctx->exchange && (a->beta > 0 || b->beta > 0)) {
-    const PetscReal K = ctx->K(a->r, b->r); /* symmetric: K(r_b, r_a) */
-    *ea               = b->V * K * gw;
-    *eb               = a->V * K * gw;
+    /* symmetric in a, b; inside the zone the arithmetic-radius factor 4/(r_a + r_b), the harmonic
+       mean of the near-axis scheme's two factors 2/r_b and 2/r_a: per unit mass V_b K stays within
+       2 S_b, where the harmonic scheme's 1/r_a + 1/r_b grows as r_b/r_a for a particle closing on
+       the axis (docs/method-notes.md 4) */
+    const PetscReal bm = PetscMax(a->beta, b->beta);
+    const PetscReal K  = (1.0 - bm) * ctx->K(a->r, b->r) + bm * 4.0 / (a->r + b->r);
+    *ea                = b->V * K * gw;
+    *eb                = a->V * K * gw;
   } else {
     *ea = *ca;
     *eb = *cb;

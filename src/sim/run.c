@@ -163,12 +163,12 @@ static PetscErrorCode Step(CsphSim *sim, Vec X, PetscInt n, PetscBool *ok, CsphF
       PetscCall(VecGetArrayRead(X, &xr));
       PetscCall(CsphStepCheck(ti, &dctx, &sim->dom, n, xr, &k, L->t));
       PetscCall(VecRestoreArrayRead(X, &xr));
-      /* the plastic return, with the density and energy the check derived (the deviator enters
-         neither them nor c, so the check's verdict holds for the returned state) */
+      /* the compaction history and the plastic return, from the state the check derived (the
+         deviator enters neither rho, e nor c, and rho_max only grows to the rho the check saw, so
+         its verdict holds for the updated state) */
       if (ti->check != CSPH_CHECK_BAD) {
         PetscCall(VecGetArray(X, &x));
-        PetscCall(
-          CsphMaterialsPlasticReturn(&sim->ph.mats, &sim->P.layout, n, x, k.mat, ti->view.rho, ti->view.e, L->t - t0));
+        PetscCall(CsphMaterialsAfterStep(&sim->ph.mats, &sim->P.layout, n, x, k.mat, &ti->view, L->t - t0));
         PetscCall(VecRestoreArray(X, &x));
       }
       PetscCall(CsphParticlesRestoreConstants(&sim->P, &k));

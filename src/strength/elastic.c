@@ -17,21 +17,6 @@ static void Moduli(const CsphStrength *s, const CsphStrengthState *q, PetscReal 
   *Y = d->Y;
 }
 
-/* -csph_material_<name>_<key>, required: a steel and a beryllium differ by a factor of two, so
-   there is no default; the case says which */
-static PetscErrorCode Option(PetscOptionItems *PetscOptionsObject, const char *material, const char *key,
-                             const char *help, PetscReal *v)
-{
-  char      opt[128];
-  PetscBool set;
-
-  PetscFunctionBegin;
-  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_material_%s_%s", material, key));
-  PetscCall(CsphOptionsReal(opt, help, *v, v, CSPH_POSITIVE, &set));
-  CsphRequire(PetscOptionsObject->comm, set, "%s: a solid needs its %s", opt, help);
-  PetscFunctionReturn(0);
-}
-
 static PetscErrorCode SetFromOptionsElastic(PetscOptionItems *PetscOptionsObject, CsphStrength *s, const char *material)
 {
   Elastic *d = (Elastic *)s->data;
@@ -39,7 +24,7 @@ static PetscErrorCode SetFromOptionsElastic(PetscOptionItems *PetscOptionsObject
   PetscFunctionBegin;
   d->G = 1.0;
   d->Y = PETSC_MAX_REAL;
-  PetscCall(Option(PetscOptionsObject, material, "shear_modulus", "shear modulus G", &d->G));
+  PetscCall(CsphStrengthRequired(PetscOptionsObject, material, "shear_modulus", "shear modulus G", &d->G));
   PetscFunctionReturn(0);
 }
 
@@ -50,7 +35,7 @@ static PetscErrorCode SetFromOptionsPlastic(PetscOptionItems *PetscOptionsObject
   PetscFunctionBegin;
   PetscCall(SetFromOptionsElastic(PetscOptionsObject, s, material));
   d->Y = 1.0;
-  PetscCall(Option(PetscOptionsObject, material, "yield", "yield stress Y (von Mises)", &d->Y));
+  PetscCall(CsphStrengthRequired(PetscOptionsObject, material, "yield", "yield stress Y (von Mises)", &d->Y));
   PetscFunctionReturn(0);
 }
 

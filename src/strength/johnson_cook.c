@@ -4,7 +4,7 @@
    with a constant shear modulus G. The temperature counts all of e as heat: the cold
    compression energy of the EOS is a few per cent of it in a Taylor impact (P ~ 1 GPa,
    P^2/(2 rho K) ~ 4 J/kg against the plastic work ~ 1e4 J/kg), so T is a slight overestimate.
-   The rate is the equivalent plastic strain rate of the step (CsphMaterialsPlasticReturn). */
+   The rate is the equivalent plastic strain rate of the step (CsphMaterialsAfterStep). */
 #include <csph/strength.h>
 #include <csph/dim.h>
 #include <csph/options.h>

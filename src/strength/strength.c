@@ -1,7 +1,7 @@
 /* Registry of strength models (include/csph/strength.h). */
 #include <csph/strength.h>
 #include <csph/options.h>
-#include <csph/material.h>
+#include <csph/derive.h>
 #include <csph/stress.h>
 
 PetscFunctionList CsphStrengthList = NULL;
@@ -14,12 +14,26 @@ PetscErrorCode CsphStrengthRegisterAll(void)
   PetscCall(CsphRegister(&CsphStrengthList, "elastic", CsphStrengthCreate_Elastic));
   PetscCall(CsphRegister(&CsphStrengthList, "elastic_plastic", CsphStrengthCreate_ElasticPlastic));
   PetscCall(CsphRegister(&CsphStrengthList, "johnson_cook", CsphStrengthCreate_JohnsonCook));
+  PetscCall(CsphRegister(&CsphStrengthList, "drucker_prager", CsphStrengthCreate_DruckerPrager));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode CsphStrengthCreateWith(CsphStrength *s, size_t datasize, const CsphStrengthOps *ops)
 {
   return CsphCreateWith(&s->data, datasize, &s->ops, ops, sizeof(*ops));
+}
+
+PetscErrorCode CsphStrengthRequired(PetscOptionItems *PetscOptionsObject, const char *material, const char *key,
+                                    const char *help, PetscReal *v)
+{
+  char      opt[128];
+  PetscBool set;
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-csph_material_%s_%s", material, key));
+  PetscCall(CsphOptionsReal(opt, help, *v, v, CSPH_POSITIVE, &set));
+  CsphRequire(PetscOptionsObject->comm, set, "%s: a solid needs its %s", opt, help);
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode CsphStrengthDestroyData(CsphStrength *s)
@@ -29,17 +43,22 @@ PetscErrorCode CsphStrengthDestroyData(CsphStrength *s)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CsphMaterialsPlasticReturn(const CsphMaterials *mats, const CsphStateLayout *L, PetscInt n,
-                                          PetscReal *st, const PetscInt *mat, const PetscReal *rho, const PetscReal *e,
-                                          PetscReal dt)
+PetscErrorCode CsphMaterialsAfterStep(const CsphMaterials *mats, const CsphStateLayout *L, PetscInt n, PetscReal *st,
+                                      const PetscInt *mat, const CsphView *v, PetscReal dt)
 {
   PetscFunctionBegin;
+  for (PetscInt i = 0; i < n && L->crush >= 0; i++) {
+    PetscReal *x = &st[i * L->bs];
+    x[L->crush]  = PetscMax(x[L->crush], -x[L->eps]);
+  }
   if (L->nstress <= 0) PetscFunctionReturn(0);
   for (PetscInt i = 0; i < n; i++) {
     const CsphStrength *s = &mats->strength[mat[i]];
     PetscReal          *x = &st[i * L->bs];
     if (!s->ops.moduli) continue;
-    CsphStrengthState q = {rho[i], e[i], L->plastic >= 0 ? x[L->plastic] : 0.0, 0.0};
+    /* the EOS's own bulk modulus: the view's c is the longitudinal one, c_l^2 = c^2 + 4G/(3 rho) */
+    CsphStrengthState q = {v->rho[i], v->e[i], L->plastic >= 0 ? x[L->plastic] : 0.0,
+                           0.0,       v->P[i], v->rho[i] * v->c[i] * v->c[i] - 4.0 * v->G[i] / 3.0};
     PetscReal         G, Y;
     s->ops.moduli(s, &q, &G, &Y);
     /* a rate-dependent yield: the rate of the plastic strain this step's return would make at the
