@@ -167,6 +167,14 @@ add_test(NAME detonation_wall COMMAND ${PY} ${SRC}/test/check_detonation.py $<TA
 add_test(NAME compaction COMMAND ${PY} ${SRC}/test/check_compaction.py $<TARGET_FILE:csph_exe>
          ${SRC}/cases/compaction_planar.opts ${CMAKE_BINARY_DIR}/test-output/compaction 0.01)
 
+# a short free-air blast (issue 15): 1 kg TNT in r-z reduced to 1.2 m, one gauge at Z = 1 on the 45-degree
+# ray; the run must finish (it failed at 1.03 ms before the near-axis fixes of docs/method-notes.md 16)
+# and the gauge report arrival, peak and impulse. Peak measured -45.5 % against Kingery-Bulmash at this
+# size (2.8 particles per charge radius; the issue's 15 % is scripts/blast's goal at finer sizes): the
+# 50 % bound guards the magnitude, not that goal
+add_test(NAME blast_gauge COMMAND ${PY} ${SRC}/test/check_blast.py $<TARGET_FILE:csph_exe>
+         ${SRC}/cases/blast_free_air.opts ${CMAKE_BINARY_DIR}/test-output/blast_gauge 0.5)
+
 # two tin droplets colliding head-on (issue 13), reduced (dx 50 um, to 3 us): the harmonic scheme
 # keeps total z-momentum and energy to round-off over the run (measured 2e-16 and 6e-15 at 25 um
 # over 10 us; bounds 1e-13 and 1e-12, round-off of a few thousand steps); parshikov2000 does not

@@ -8,23 +8,20 @@ Usage: check_blast.py CSPH_EXE CASE OUTDIR TOLERANCE [extra csph options]"""
 import json
 import math
 import os
-import subprocess
 import sys
 
 import h5py
-import numpy as np
 
-if len(sys.argv) < 5:
-    sys.exit(__doc__)
-exe, case, out, tol = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
+from casecheck import command_line
+from casecheck import run as run_case
+
+exe, case, out, tol, extra = command_line(__doc__)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
 from csph_ref import kingery_bulmash  # noqa: E402
 
 reduced = ["-csph_domain", "0,1.2,0,1.2", "-csph_body1_box", "0,1.2,0,1.2", "-csph_dx", "0.01875", "-csph_gauges",
            "0.70711,0.70711", "-csph_t_end", "1.2e-3", "-csph_snapshots", "2", "-csph_progress", "0"]
-env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-r = subprocess.run(["mpiexec", "-n", "2", exe, "-options_file", case, "-csph_output", out] + reduced + sys.argv[5:],
-                   env=env, capture_output=True, text=True)
+r = run_case(exe, case, out, reduced + extra)
 if r.returncode:
     sys.exit(f"run failed: {r.stderr[-600:]}")
 run = json.load(open(os.path.join(out, "run.json")))

@@ -15,19 +15,15 @@ formula (P -> rho), independently of the code's inversion. Runs the case on 2 ra
 Usage: check_compaction.py CSPH_EXE CASE OUTDIR TOLERANCE [extra csph options]"""
 import glob
 import os
-import subprocess
 import sys
 
 import h5py
 import numpy as np
 
-if len(sys.argv) < 5:
-    sys.exit(__doc__)
-exe, case, out, tol = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
-extra = sys.argv[5:]
-o = {l.split()[0]: (l.split() + [""])[1] for l in open(case) if l.startswith("-")}
-for k, v in zip(extra[::2], extra[1::2]):
-    o[k] = v
+from casecheck import case_options, command_line, run
+
+exe, case, out, tol, extra = command_line(__doc__)
+o = case_options(case, extra)
 mat = o["-csph_materials"]
 
 
@@ -93,9 +89,7 @@ cl0 = ce * np.sqrt(1 + 2 * (1 - 2 * nu) / (1 + nu))
 if W + up < cl0:
     sys.exit(f"the shock ({W + up:.1f} m/s in the sand) is slower than the elastic precursor ({cl0:.1f}): two waves")
 
-env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-r = subprocess.run(["mpiexec", "-n", "2", exe, "-options_file", case, "-csph_output", out, "-csph_progress", "0"] + extra,
-                   env=env, capture_output=True, text=True)
+r = run(exe, case, out, ["-csph_progress", "0"] + extra)
 if r.returncode:
     sys.exit(f"run failed: {r.stderr[-600:]}")
 snaps = sorted(glob.glob(os.path.join(out, "snap_*.h5")))

@@ -15,19 +15,15 @@ Usage: check_detonation.py CSPH_EXE CASE OUTDIR TOLERANCE [extra csph options]""
 import glob
 import json
 import os
-import subprocess
 import sys
 
 import h5py
 import numpy as np
 
-if len(sys.argv) < 5:
-    sys.exit(__doc__)
-exe, case, out, tol = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
-extra = sys.argv[5:]
-o = {l.split()[0]: (l.split() + [""])[1] for l in open(case) if l.startswith("-")}
-for k, v in zip(extra[::2], extra[1::2]):
-    o[k] = v
+from casecheck import case_options, command_line, run
+
+exe, case, out, tol, extra = command_line(__doc__)
+o = case_options(case, extra)
 dx = float(o["-csph_dx"])
 rho0, D, Pcj = 1630.0, 6930.0, 21e9  # the case's TNT (JWL defaults): Dobratz & Crawford
 ucj = Pcj / (rho0 * D)
@@ -59,9 +55,7 @@ def wall_plateau():
     return jwl(r, e)
 
 
-env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-r = subprocess.run(["mpiexec", "-n", "2", exe, "-options_file", case, "-csph_output", out, "-csph_progress", "0",
-                    "-csph_gauges", f"{xg},0.0005", "-csph_gauge_p0", "0"] + extra, env=env, capture_output=True, text=True)
+r = run(exe, case, out, ["-csph_progress", "0", "-csph_gauges", f"{xg},0.0005", "-csph_gauge_p0", "0"] + extra)
 if r.returncode:
     sys.exit(f"run failed: {r.stderr[-600:]}")
 with h5py.File(sorted(glob.glob(os.path.join(out, "snap_*.h5")))[-1]) as f:

@@ -11,21 +11,18 @@ Usage: check_interface.py CSPH_EXE CASE OUTDIR TOLERANCE [extra csph options]"""
 import glob
 import math
 import os
-import subprocess
 import sys
 
 import h5py
 import numpy as np
 
-if len(sys.argv) < 5:
-    sys.exit(__doc__)
-exe, case, out, tol = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
-env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-r = subprocess.run(["mpiexec", "-n", "2", exe, "-options_file", case, "-csph_output", out, "-csph_progress", "0"] + sys.argv[5:],
-                   env=env, capture_output=True, text=True)
+from casecheck import case_options, command_line, run
+
+exe, case, out, tol, extra = command_line(__doc__)
+r = run(exe, case, out, ["-csph_progress", "0"] + extra)
 if r.returncode:
     sys.exit(f"run failed: {r.stderr[-600:]}")
-o = {l.split()[0]: (l.split() + [""])[1] for l in open(case) if l.startswith("-")}
+o = case_options(case)
 Z, c = [], []
 for m in o["-csph_materials"].split(","):
     rho0, c0 = float(o[f"-csph_material_{m}_rho0"]), float(o[f"-csph_material_{m}_c0"])

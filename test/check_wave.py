@@ -9,17 +9,15 @@ Usage: check_wave.py CSPH_EXE CASE OUTDIR TOLERANCE [extra csph options]"""
 import glob
 import math
 import os
-import subprocess
 import sys
 
 import h5py
 import numpy as np
 
-if len(sys.argv) < 5:
-    sys.exit(__doc__)
-exe, case, out, tol = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
-env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-opts = {l.split()[0]: (l.split() + [""])[1] for l in open(case) if l.startswith("-")}
+from casecheck import case_options, command_line, run
+
+exe, case, out, tol, extra = command_line(__doc__)
+opts = case_options(case)
 rho0, c0 = float(opts["-csph_material_solid_rho0"]), float(opts["-csph_material_solid_c0"])
 G = float(opts["-csph_material_solid_shear_modulus"])
 A, lam = [float(v) for v in opts["-csph_body0_mode"].split(",")[:2]]
@@ -28,9 +26,7 @@ bad = False
 for comp, name in ((0, "longitudinal"), (1, "shear")):
     T = lam / exact[comp]
     od = f"{out}_{name}"
-    r = subprocess.run(["mpiexec", "-n", "2", exe, "-options_file", case, "-csph_output", od, "-csph_progress", "0",
-                        "-csph_body0_mode", f"{A},{lam},{comp}", "-csph_t_end", f"{0.9 * T}"] + sys.argv[5:],
-                       env=env, capture_output=True, text=True)
+    r = run(exe, case, od, ["-csph_progress", "0", "-csph_body0_mode", f"{A},{lam},{comp}", "-csph_t_end", f"{0.9 * T}"] + extra)
     if r.returncode:
         sys.exit(f"run failed: {r.stderr[-600:]}")
     ts, amp = [], []

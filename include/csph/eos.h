@@ -76,6 +76,8 @@ PETSC_EXTERN PetscErrorCode CsphEOSCreate_MieGruneisen(CsphMaterial *m);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_JWL(CsphMaterial *m);
 PETSC_EXTERN PetscErrorCode CsphEOSCreate_PAlpha(CsphMaterial *m);
 
+/* The energy op of a barotropic EOS (P does not depend on e): the internal energy starts at 0 */
+PETSC_EXTERN PetscReal CsphEOSEnergyBarotropic(const CsphMaterial *m, PetscReal rho, PetscReal P);
 /* The destroy of an EOS whose data is one PetscMalloc'ed block */
 PETSC_EXTERN PetscErrorCode CsphEOSDestroyData(CsphMaterial *m);
 /* Allocates zeroed data of the given size for m and installs the ops table (the EOS create functions) */

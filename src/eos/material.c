@@ -18,6 +18,14 @@ PetscErrorCode CsphEOSRegisterAll(void)
   PetscFunctionReturn(0);
 }
 
+PetscReal CsphEOSEnergyBarotropic(const CsphMaterial *m, PetscReal rho, PetscReal P)
+{
+  (void)m;
+  (void)rho;
+  (void)P;
+  return 0.0;
+}
+
 PetscErrorCode CsphEOSDestroyData(CsphMaterial *m)
 {
   PetscFunctionBegin;

@@ -88,14 +88,6 @@ static void Eval(const CsphMaterial *m, PetscInt n, const PetscInt *idx, const P
   }
 }
 
-/* the pressure does not depend on e; it starts at 0 */
-static PetscReal Energy(const CsphMaterial *m, PetscReal rho, PetscReal P)
-{
-  (void)m;
-  (void)rho;
-  (void)P;
-  return 0.0;
-}
 static PetscReal Zero(const CsphMaterial *m)
 {
   (void)m;
@@ -140,6 +132,7 @@ static PetscErrorCode SetFromOptions(PetscOptionItems *PetscOptionsObject, CsphM
 
 PetscErrorCode CsphEOSCreate_PAlpha(CsphMaterial *m)
 {
-  static const CsphEOSOps ops = {SetFromOptions, Eval, Energy, Zero, Zero, CsphEOSDestroyData, PETSC_TRUE};
+  static const CsphEOSOps ops = {SetFromOptions,     Eval,      CsphEOSEnergyBarotropic, Zero, Zero,
+                                 CsphEOSDestroyData, PETSC_TRUE};
   return CsphEOSCreateWith(m, sizeof(PAlpha), &ops);
 }

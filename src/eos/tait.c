@@ -26,15 +26,6 @@ static void Eval(const CsphMaterial *m, PetscInt n, const PetscInt *idx, const P
   }
 }
 
-/* barotropic: the internal energy does not set the pressure; it starts at 0 */
-static PetscReal Energy(const CsphMaterial *m, PetscReal rho, PetscReal P)
-{
-  (void)m;
-  (void)rho;
-  (void)P;
-  return 0.0;
-}
-
 static PetscReal Pmin(const CsphMaterial *m)
 {
   return ((const Tait *)m->data)->pcut;
@@ -60,6 +51,6 @@ static PetscErrorCode SetFromOptions(PetscOptionItems *PetscOptionsObject, CsphM
 
 PetscErrorCode CsphEOSCreate_Tait(CsphMaterial *m)
 {
-  static const CsphEOSOps ops = {SetFromOptions, Eval, Energy, Pmin, ShockSlope, CsphEOSDestroyData};
+  static const CsphEOSOps ops = {SetFromOptions, Eval, CsphEOSEnergyBarotropic, Pmin, ShockSlope, CsphEOSDestroyData};
   return CsphEOSCreateWith(m, sizeof(Tait), &ops);
 }
