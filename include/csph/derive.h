@@ -61,6 +61,15 @@ PETSC_EXTERN PetscReal CsphDeriveSmoothing(const CsphGeometry *geom, PetscReal e
 PETSC_EXTERN PetscInt CsphDeriveFirstInadmissible(const CsphStateLayout *L, PetscInt n, const PetscReal *st,
                                                   const CsphView *v, const CsphPart *rec, const PetscInt *id);
 
+/* What a strength model reads of particle i of view v (row: its state row), rate 0; K the EOS's bulk
+   modulus rho c^2 (the caller's: the view's c is raised to c_l by CsphDeriveStrength) */
+static inline CsphStrengthState CsphViewStrengthState(const CsphView *v, const CsphStateLayout *L, const PetscReal *row,
+                                                      PetscInt i, PetscReal K)
+{
+  const CsphStrengthState q = {v->rho[i], v->e[i], L->plastic >= 0 ? row[L->plastic] : 0.0, 0.0, v->P[i], K};
+  return q;
+}
+
 /* After each accepted step, the history of each particle from the step check's view v: the
    compaction block takes the largest compaction reached (max(crush, -eps)); the deviatoric stress of
    every plastic particle is returned to its yield surface (radial return, include/csph/stress.h) and

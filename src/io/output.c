@@ -280,8 +280,7 @@ PetscErrorCode CsphOutputSnapshotRows(CsphOutput *o, CsphParticles *P, const Pet
   for (PetscInt i = 0; i < n && L->nstress > 0; i++) {
     const CsphStrength     *s = &dctx->mats->strength[k.mat[i]];
     const PetscReal        *x = &rows[i * L->bs];
-    const CsphStrengthState q = {o->view.rho[i], o->view.e[i], L->plastic >= 0 ? x[L->plastic] : 0.0, 0.0,
-                                 o->view.P[i],   0.0};
+    const CsphStrengthState q = CsphViewStrengthState(&o->view, L, x, i, 0.0); /* temperature reads rho, e, epsp */
     o->view.vm[i]             = CsphVonMises(&x[L->stress]);
     o->view.T[i]              = s->ops.temperature ? s->ops.temperature(s, &q) : 0.0;
   }

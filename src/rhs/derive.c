@@ -66,8 +66,7 @@ void CsphDeriveStrength(const CsphMaterials *mats, const CsphStateLayout *L, con
       PetscReal      G = 0.0, Y;
       if (s->ops.moduli) {
         const PetscReal  *row = &st[i * L->bs];
-        CsphStrengthState q   = {v->rho[i], v->e[i], L->plastic >= 0 ? row[L->plastic] : 0.0,
-                                 0.0,       v->P[i], v->rho[i] * v->c[i] * v->c[i]};
+        CsphStrengthState q   = CsphViewStrengthState(v, L, row, i, v->rho[i] * v->c[i] * v->c[i]);
         s->ops.moduli(s, &q, &G, &Y);
         if (v->c[i] >= 0) v->c[i] = PetscSqrtReal(v->c[i] * v->c[i] + 4.0 * G / (3.0 * v->rho[i]));
       }

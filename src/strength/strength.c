@@ -57,8 +57,7 @@ PetscErrorCode CsphMaterialsAfterStep(const CsphMaterials *mats, const CsphState
     PetscReal          *x = &st[i * L->bs];
     if (!s->ops.moduli) continue;
     /* the EOS's own bulk modulus: the view's c is the longitudinal one, c_l^2 = c^2 + 4G/(3 rho) */
-    CsphStrengthState q = {v->rho[i], v->e[i], L->plastic >= 0 ? x[L->plastic] : 0.0,
-                           0.0,       v->P[i], v->rho[i] * v->c[i] * v->c[i] - 4.0 * v->G[i] / 3.0};
+    CsphStrengthState q = CsphViewStrengthState(v, L, x, i, v->rho[i] * v->c[i] * v->c[i] - 4.0 * v->G[i] / 3.0);
     PetscReal         G, Y;
     s->ops.moduli(s, &q, &G, &Y);
     /* a rate-dependent yield: the rate of the plastic strain this step's return would make at the
