@@ -82,6 +82,9 @@ for opt in ["-csph_shock_s", "-csph_progress", "-csph_output_dt", "-csph_checkpo
     numeric(opt, valid=("zero",))
 numeric("-csph_body1_cut", valid=("zero",))  # cutting body 0 out of body 1 is valid
 numeric("-csph_dual_eta", valid=("zero",))  # 0: E - U^2/2 wherever it is not negative
+# the zone's background pressure: >= 0 a value, -1 the lowest pressure of the state; below -1, nan, inf, words refused
+rows += [(["-csph_axis_background", v] if v is not None else ["-csph_axis_background"], "-csph_axis_background", 1, True)
+         for v in ("-2", "nan", "inf", "abc", None)]
 # the parameters of the condensed-matter EOS (a tension cut-off may be 0 or negative)
 for eos, keys in [("tait", ["rho0", "B", "n"]), ("miegruneisen", ["rho0", "c0", "s", "Gamma0"]),
                   ("jwl", ["rho0", "A", "B", "R1", "R2", "omega"]),

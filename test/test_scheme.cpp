@@ -274,14 +274,18 @@ TEST_CASE("the axis zone conserves total energy and z-momentum per RHS with -csp
   // docs/method-notes.md 4: with the scheme's symmetric pair factor in every energy and axial
   // momentum exchange and no energy source, sum m dE and sum m dU^z vanish (mirror pairs: the pair
   // a-b' and its image b-a' cancel, the self-image pair does no work and has no axial force).
-  // Strain and radial momentum are those of the blend.
+  // Strain and radial momentum are those of the blend. Mode 1 gives the axial force no background
+  // pressure (exact z-momentum); mode 2 is the default, whose background (the lowest pressure,
+  // here about 1) acts with the f = 1 factor: energy stays exact, z-momentum does not.
   for (const char *variant : kVariants)
     for (const char *energy : {" -csph_energy total", " -csph_energy internal", " -csph_energy dual"}) {
-      double              s[2][4];
-      std::vector<double> fz[2];
-      for (int mode = 0; mode < 2; mode++) {
+      double              s[3][4];
+      std::vector<double> fz[3];
+      for (int mode = 0; mode < 3; mode++) {
         CsphSim *sim = MakeSim(AxisBlob(variant) + energy +
-                               (mode ? " -csph_axis_energy exchange" : " -csph_axis_energy blend"));
+                               (mode == 0   ? " -csph_axis_energy blend"
+                                : mode == 1 ? " -csph_axis_energy exchange -csph_axis_background 0"
+                                            : " -csph_axis_energy exchange"));
         REQUIRE(sim);
         const Slots         S(sim);
         std::vector<double> x;
@@ -312,14 +316,20 @@ TEST_CASE("the axis zone conserves total energy and z-momentum per RHS with -csp
                    << std::fabs(s[1][2]) / s[1][3]);
       INFO("z-momentum imbalance blend " << std::fabs(s[0][0]) / s[0][1] << ", exchange "
                                          << std::fabs(s[1][0]) / s[1][1]);
+      INFO("default background: energy " << std::fabs(s[2][2]) / s[2][3] << ", z-momentum "
+                                         << std::fabs(s[2][0]) / s[2][1]);
       CHECK(std::fabs(s[0][2]) / s[0][3] > 1e-6); // the talk's switch does not conserve
       CHECK(std::fabs(s[1][2]) / s[1][3] < 1e-13);
+      CHECK(std::fabs(s[2][2]) / s[2][3] < 1e-13);
       CHECK(std::fabs(s[0][0]) / s[0][1] > 1e-6);
       CHECK(std::fabs(s[1][0]) / s[1][1] < 1e-13);
+      CHECK(std::fabs(s[2][0]) / s[2][1] > 1e-6);
       // radial momentum and strain are untouched by the option (bit for bit)
-      REQUIRE(fz[0].size() == fz[1].size());
-      for (size_t k = 1; k < fz[0].size(); k += 3) CHECK(fz[0][k] == fz[1][k]);
-      for (size_t k = 2; k < fz[0].size(); k += 3) CHECK(fz[0][k] == fz[1][k]);
+      for (int mode = 1; mode < 3; mode++) {
+        REQUIRE(fz[0].size() == fz[mode].size());
+        for (size_t k = 1; k < fz[0].size(); k += 3) CHECK(fz[0][k] == fz[mode][k]);
+        for (size_t k = 2; k < fz[0].size(); k += 3) CHECK(fz[0][k] == fz[mode][k]);
+      }
     }
 }
 
@@ -360,4 +370,46 @@ TEST_CASE("a cold gas in uniform motion keeps its density and velocity in every 
       CHECK(MaxScaledRate(sim, 0.36) < 1e-12); // |U| = 0.36
       CsphSimDestroy(&sim);
     }
+}
+
+TEST_CASE("a gas at rest on a graded lattice stays at rest next to the axis", "[uniform][axis][graded]")
+{
+  // Square shells about the origin, spacing dx out to R0 = 57 dx and growing 1/57 per shell beyond
+  // (docs/method-notes.md 14; cases/graded_rest.opts at 1/6 of its size), r-z, walls on shell edges.
+  // The rows next to the axis sit at radii that differ above and below a particle, and the zone's
+  // symmetric axial factor (which weights a neighbour by its radius) pushes the first column along
+  // the axis unless the background pressure takes the f = 1 factor (docs/method-notes.md 4).
+  // Measured past the seam at R0 (R > R0 + 5 dx): without the background the residual next to the
+  // axis is several times the lattice's own residual away from it; with it, below that: the bound
+  // is that the zone is no worse than the bulk.
+  const char *edge = "0.9604372429573028"; // 0.57 (1 + 1/57)^30: the outer edge of shell 86
+  double      near[2], away[2];
+  for (int mode = 0; mode < 2; mode++) {
+    CsphSim *sim = MakeSim(std::string(kGas) + " -csph_geometry axisymmetric -csph_dx 0.01 -csph_domain 0," + edge +
+                           ",0," + edge + " -csph_bc_ylo wall -csph_bc_xhi wall -csph_bc_yhi wall -csph_nbodies 1" +
+                           " -csph_body0_box 0," + edge + ",0," + edge + " -csph_body0_grade 0,0,0.57" +
+                           " -csph_body0_rho 1 -csph_body0_p 1" + (mode ? " -csph_axis_background 0" : ""));
+    REQUIRE(sim);
+    auto                   f = Rhs(sim);
+    const CsphStateLayout &L = sim->P.layout;
+    near[mode] = away[mode] = 0;
+    for (PetscInt i = 0; i < NOwn(sim); i++) {
+      const CsphPart &p = Rec(sim, i);
+      const double    c = p.Z / p.rho, a = std::hypot(f[i * L.bs + L.u], f[i * L.bs + L.u + 1]) * p.h / (c * c);
+      const double    R = std::fmax(p.x[0], p.x[1]);
+      if (R < 0.62 || R > 0.9) continue; // past the seam at R0, short of the outer walls
+      if (p.x[0] < 3 * p.h) near[mode] = std::fmax(near[mode], a);
+      else away[mode] = std::fmax(away[mode], a);
+    }
+    MPI_Allreduce(MPI_IN_PLACE, &near[mode], 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, &away[mode], 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+    CsphSimDestroy(&sim);
+  }
+  PetscPrintf(PETSC_COMM_WORLD,
+              "graded lattice at rest, largest |dU/dt| h/c^2: next to the axis %.3e (no background %.3e), away "
+              "%.3e\n",
+              near[0], near[1], away[0]);
+  CHECK(away[0] == away[1]); // the background only acts in the zone
+  CHECK(near[0] <= away[0]);
+  CHECK(near[1] > away[1]);
 }

@@ -1,10 +1,13 @@
 /* Pressure gauges: fixed points (-csph_gauges x,y,x,y,...) where the pressure is interpolated after
    every accepted step (Shepard sum over the particles: p(x) = sum_b A_b P_b W_b / sum_b A_b W_b,
    A_b the particle's cross-section in r-z, its volume in planar and 3-D), written to
-   <output>/gauges.csv, and summarised per gauge in run.json: the peak overpressure over the gauge's
-   reading at the start of the run (or -csph_gauge_p0), its time, the arrival time (overpressure first
-   above 1e-3 of the ambient pressure) and the positive-phase impulse (the integral of the overpressure
-   from arrival until it first falls below zero again, trapezoidal over the steps). */
+   <output>/gauges.csv, and summarised per gauge in run.json from the readings: the peak overpressure
+   over the gauge's reading at the start of the run (or -csph_gauge_p0), its time, the positive phase
+   (the stretch of positive overpressure that holds the peak, its ends where the readings cross zero),
+   the positive impulse (the integral of the overpressure over it, trapezoidal over the steps) and the
+   arrival (the overpressure first at half its peak within that phase, the middle of a smeared front).
+   Taken from the whole record, not as the readings come in: the lattice's own pressure noise ahead of a
+   weak blast (a few 1e-3 of the ambient on a graded lattice) then neither starts nor ends the phase. */
 #ifndef CSPH_GAUGES_H
 #define CSPH_GAUGES_H
 #include <csph/kernel.h>
@@ -17,15 +20,14 @@ extern "C" {
 #define CSPH_MAX_GAUGES 64
 
 typedef struct {
-  PetscInt  n;
-  PetscReal x[CSPH_MAX_GAUGES][CSPH_DIM];
-  PetscReal p0_opt; /* -csph_gauge_p0 (< 0: each gauge's first reading) */
-  PetscReal p0[CSPH_MAX_GAUGES], peak[CSPH_MAX_GAUGES], tpeak[CSPH_MAX_GAUGES], arrival[CSPH_MAX_GAUGES];
-  PetscReal impulse[CSPH_MAX_GAUGES], tpos_end[CSPH_MAX_GAUGES], plast[CSPH_MAX_GAUGES];
-  PetscInt  phase[CSPH_MAX_GAUGES]; /* 0 before arrival, 1 in the positive phase, 2 after it */
-  PetscReal tlast;
-  PetscBool started;
-  FILE     *csv; /* rank 0 */
+  PetscInt   n;
+  PetscReal  x[CSPH_MAX_GAUGES][CSPH_DIM];
+  PetscReal  p0_opt; /* -csph_gauge_p0 (< 0: each gauge's first reading) */
+  PetscReal  p0[CSPH_MAX_GAUGES];
+  PetscInt   nrec, cap; /* readings so far */
+  PetscReal *t, *op;    /* their times and overpressures (n per reading) */
+  PetscBool  started;
+  FILE      *csv; /* rank 0 */
 } CsphGauges;
 
 PETSC_EXTERN PetscErrorCode CsphGaugesSetFromOptions(PetscOptionItems *, MPI_Comm comm, CsphGauges *g);

@@ -38,6 +38,7 @@ typedef struct {
   CsphEnergyForm      energy;
   CsphStrainForm      strain;
   CsphAxisEnergy      axis_energy;
+  PetscReal           axis_background; /* < 0: the lowest pressure of the state, at least 0 */
   PetscReal           dual_eta;
   CsphMaterials       mats;
 } CsphPhysics;

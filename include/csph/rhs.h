@@ -44,6 +44,7 @@ typedef struct {
   CsphStressGrad *sgu, *sgs; /* ... stress gradients (MUSCL), unsorted and cell-sorted */
   CsphCellList    cl;
   PetscReal       hmax; /* largest h of the evaluation, over all ranks */
+  PetscReal       pbg;  /* background pressure of the near-axis zone's axial force (-csph_axis_background) */
   /* step context set by the time loop: the state at the start of the step (for the halo-reach
      check) and the time of the stage */
   const PetscReal *x0;

@@ -35,6 +35,7 @@ PetscErrorCode CsphGaugesPrepare(CsphGauges *g, MPI_Comm comm, const char *outdi
   if (!n) PetscFunctionReturn(0);
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   g->started = PETSC_FALSE;
+  g->nrec    = 0;
   if (rank) PetscFunctionReturn(0);
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/gauges.csv", outdir));
   g->csv = fopen(path, "w");
@@ -74,39 +75,68 @@ PetscErrorCode CsphGaugesRecord(CsphGauges *g, MPI_Comm comm, const CsphKernel *
   }
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, s, 2 * g->n, MPIU_REAL, MPIU_SUM, comm));
   if (g->csv) fprintf(g->csv, "%.9e", (double)t);
+  if (g->nrec == g->cap) {
+    PetscReal *tt, *oo;
+    g->cap = 2 * g->cap + 256;
+    PetscCall(PetscMalloc2(g->cap, &tt, g->cap * g->n, &oo));
+    PetscCall(PetscArraycpy(tt, g->t, g->nrec));
+    PetscCall(PetscArraycpy(oo, g->op, g->nrec * g->n));
+    PetscCall(PetscFree2(g->t, g->op));
+    g->t  = tt;
+    g->op = oo;
+  }
+  g->t[g->nrec] = t;
   for (PetscInt i = 0; i < g->n; i++) {
     const PetscReal p = s[2 * i + 1] > 0 ? s[2 * i] / s[2 * i + 1] : 0.0;
     if (g->csv) fprintf(g->csv, ",%.9e", (double)p);
-    if (!g->started) {
-      g->p0[i]      = g->p0_opt >= 0 ? g->p0_opt : p;
-      g->peak[i]    = p - g->p0[i];
-      g->tpeak[i]   = t;
-      g->arrival[i] = g->tpos_end[i] = -1;
-      g->impulse[i]                  = 0;
-      g->phase[i]                    = 0;
-    } else {
-      const PetscReal op = p - g->p0[i], opl = g->plast[i] - g->p0[i];
-      if (op > g->peak[i]) {
-        g->peak[i]  = op;
-        g->tpeak[i] = t;
-      }
-      if (g->phase[i] == 0 && op > 1e-3 * PetscAbsReal(g->p0[i])) {
-        g->phase[i]   = 1;
-        g->arrival[i] = t;
-      } else if (g->phase[i] == 1) {
-        if (op < 0) {
-          g->phase[i]    = 2;
-          g->tpos_end[i] = t;
-          g->impulse[i] += 0.5 * opl * (t - g->tlast) * opl / (opl - op); /* up to the zero crossing */
-        } else g->impulse[i] += 0.5 * (op + opl) * (t - g->tlast);
-      }
-    }
-    g->plast[i] = p;
+    if (!g->started) g->p0[i] = g->p0_opt >= 0 ? g->p0_opt : p;
+    g->op[g->nrec * g->n + i] = p - g->p0[i];
   }
+  g->nrec++;
   if (g->csv) fprintf(g->csv, "\n");
-  g->tlast   = t;
   g->started = PETSC_TRUE;
   PetscFunctionReturn(0);
+}
+
+/* Where the readings of gauge i cross zero between records k - 1 and k (linear) */
+static PetscReal Crossing(const CsphGauges *g, PetscInt i, PetscInt k)
+{
+  const PetscReal a = g->op[(k - 1) * g->n + i], b = g->op[k * g->n + i];
+  return g->t[k - 1] + (g->t[k] - g->t[k - 1]) * a / (a - b);
+}
+
+/* Peak, its positive phase and what it holds (include/csph/gauges.h); -1 for times not reached */
+typedef struct {
+  PetscReal peak, tpeak, arrival, impulse, end;
+} GaugeSummary;
+
+static GaugeSummary Summarise(const CsphGauges *g, PetscInt i)
+{
+  GaugeSummary s  = {0, -1, -1, 0, -1};
+  PetscInt     kp = 0, k0, k1;
+  if (!g->nrec) return s;
+  for (PetscInt k = 0; k < g->nrec; k++)
+    if (g->op[k * g->n + i] > g->op[kp * g->n + i]) kp = k;
+  s.peak  = g->op[kp * g->n + i];
+  s.tpeak = g->t[kp];
+  if (!(s.peak > 0)) return s;
+  for (k0 = kp; k0 > 0 && g->op[(k0 - 1) * g->n + i] > 0; k0--) {}
+  for (k1 = kp; k1 + 1 < g->nrec && g->op[(k1 + 1) * g->n + i] > 0; k1++) {}
+  const PetscReal t0 = k0 > 0 ? Crossing(g, i, k0) : g->t[0];
+  s.end              = k1 + 1 < g->nrec ? Crossing(g, i, k1 + 1) : -1;
+  /* trapezoids over the records inside, and the two partial intervals out to the crossings */
+  if (k0 > 0) s.impulse += 0.5 * g->op[k0 * g->n + i] * (g->t[k0] - t0);
+  for (PetscInt k = k0 + 1; k <= k1; k++)
+    s.impulse += 0.5 * (g->op[(k - 1) * g->n + i] + g->op[k * g->n + i]) * (g->t[k] - g->t[k - 1]);
+  if (s.end >= 0) s.impulse += 0.5 * g->op[k1 * g->n + i] * (s.end - g->t[k1]);
+  for (PetscInt k = k0; k <= kp; k++)
+    if (g->op[k * g->n + i] >= 0.5 * s.peak) {
+      s.arrival = k > k0 ? g->t[k - 1] + (g->t[k] - g->t[k - 1]) * (0.5 * s.peak - g->op[(k - 1) * g->n + i]) /
+                                           (g->op[k * g->n + i] - g->op[(k - 1) * g->n + i])
+                         : g->t[k];
+      break;
+    }
+  return s;
 }
 
 void CsphGaugesJSON(const CsphGauges *g, FILE *f)
@@ -114,13 +144,13 @@ void CsphGaugesJSON(const CsphGauges *g, FILE *f)
   if (!g->n) return;
   fprintf(f, ",\n  \"gauges\": [");
   for (PetscInt i = 0; i < g->n; i++) {
+    const GaugeSummary s = Summarise(g, i);
     fprintf(f, "%s\n    {\"x\": [", i ? "," : "");
     for (int d = 0; d < CSPH_DIM; d++) fprintf(f, "%s%.9g", d ? ", " : "", (double)g->x[i][d]);
     fprintf(f,
             "], \"p_ambient\": %.9g, \"peak_overpressure\": %.9g, \"t_peak\": %.9g, \"arrival\": %.9g, "
             "\"positive_impulse\": %.9g, \"positive_phase_end\": %.9g}",
-            (double)g->p0[i], (double)g->peak[i], (double)g->tpeak[i], (double)g->arrival[i], (double)g->impulse[i],
-            (double)g->tpos_end[i]);
+            (double)g->p0[i], (double)s.peak, (double)s.tpeak, (double)s.arrival, (double)s.impulse, (double)s.end);
   }
   fprintf(f, "\n  ]");
 }
@@ -130,5 +160,7 @@ PetscErrorCode CsphGaugesDestroy(CsphGauges *g)
   PetscFunctionBegin;
   if (g->csv) fclose(g->csv);
   g->csv = NULL;
+  PetscCall(PetscFree2(g->t, g->op));
+  g->nrec = g->cap = 0;
   PetscFunctionReturn(0);
 }

@@ -172,6 +172,28 @@ static void SolidRecords(CsphRHS *r)
   for (PetscInt k = 0; k < r->rec.n; k++) r->ss[k] = r->su[r->cl.order[k]];
 }
 
+/* The background pressure of the near-axis zone's axial force (docs/method-notes.md 4): the option, or
+   the lowest pressure of the owned particles of every rank, at least 0 (a minimum: the same on any
+   number of ranks). Only an axis with the exchange form uses it. */
+static PetscErrorCode Background(CsphRHS *r, PetscInt n)
+{
+  const CsphPhysics *ph = r->ph;
+
+  PetscFunctionBegin;
+  r->pbg = 0.0;
+  if (!ph->geom->axis || !ph->scheme.conservative || ph->axis_energy != CSPH_AXIS_ENERGY_EXCHANGE)
+    PetscFunctionReturn(0);
+  if (ph->axis_background >= 0) {
+    r->pbg = ph->axis_background;
+    PetscFunctionReturn(0);
+  }
+  PetscReal pmin = PETSC_MAX_REAL;
+  for (PetscInt i = 0; i < n; i++) pmin = PetscMin(pmin, r->view.P[i]);
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &pmin, 1, MPIU_REAL, MPIU_MIN, r->comm));
+  r->pbg = PetscMax(pmin, 0.0);
+  PetscFunctionReturn(0);
+}
+
 /* Halo state, derived quantities, admissibility and halo reach, mirror ghosts and cell lists of
    the state X (owned rows): everything a pass over pairs needs. *ok = PETSC_FALSE (on every rank)
    when the state cannot be evaluated; r->fail says why. */
@@ -211,6 +233,7 @@ static PetscErrorCode Prepare(CsphRHS *r, const PetscReal *X, PetscBool *ok)
   }
   *ok = (PetscBool)!any;
   if (any) PetscFunctionReturn(0);
+  PetscCall(Background(r, n));
   for (PetscInt i = 0; i < n + nh; i++)
     r->rec.key[i] = CsphRecordKey(r->k.id[i], i < n ? CsphImageCode(zero) : r->halo->scode[i - n]);
   PetscCall(CsphAddMirrors(r->dom, ph->geom, L, ph->kernel.support * r->hmax, &r->rec));

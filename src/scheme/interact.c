@@ -26,6 +26,7 @@ typedef struct {
   PetscInt              nreal;    /* owned + halo records; mirror ghosts follow */
   PetscBool             split;    /* -csph_strain split */
   PetscBool             exchange; /* -csph_axis_energy exchange: the scheme's own factor in the zone's energy terms */
+  PetscReal             pbg;      /* ... and the background pressure of the zone's axial force */
   const PetscReal      *rho0;     /* reference densities of the owned + halo records */
   const CsphSolidPart  *ss;       /* solids: stress and shear impedance per sorted record (NULL: a gas run) */
   CsphSolidAcc         *sacc;     /* ... velocity-gradient accumulators */
@@ -87,6 +88,18 @@ static inline void PairFactors(const ForceCtx *ctx, const CsphPart *a, const Csp
     *ea = *ca;
     *eb = *cb;
   }
+}
+
+/* The axial force of a pair touching the zone is e_a P* (the symmetric factor: z-momentum cancels
+   pair by pair) plus (c_a - e_a) p_bg: the background pressure p_bg acts with the near-axis scheme's
+   factor. Why: e_a per unit mass is S_b (1 + r_b/r_a) or 4 S_b r_b/(r_a + r_b), not the 2 S_b of the
+   f = 1 scheme, and the r_b it carries does not cancel above and below a particle unless the rows
+   there sit at equal radii (a square lattice); on a graded lattice at rest the first particle next to
+   the axis was pushed along it at 6e4 m/s^2 (docs/method-notes.md 4). Outside the zone c_a = e_a and
+   the term is 0; with p_bg = 0 the zone conserves z-momentum exactly. Returns (c_a - e_a) p_bg/rho_a. */
+static inline PetscReal AxialBackground(const ForceCtx *ctx, PetscReal c, PetscReal e, PetscReal rho)
+{
+  return (c - e) / rho * ctx->pbg;
 }
 
 /* The contact solution (P*, U*) of the projected states l, r with densities rhol, rhor; the
@@ -162,9 +175,9 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, const PetscReal dx[CSP
     fa->deps -= ca * (Us - l.U);
     fb->deps += cb * (Us - r.U);
   }
-  for (int k = 0; k < CSPH_DIM; k++) fa->du[k] -= (k ? za : ta) * e[k];
+  for (int k = 0; k < CSPH_DIM; k++) fa->du[k] -= (k ? za + AxialBackground(ctx, ca, ea, a->rho) : ta) * e[k];
   fa->dE += ea / a->rho * Ps * Us;
-  for (int k = 0; k < CSPH_DIM; k++) fb->du[k] += (k ? zb : tb) * e[k];
+  for (int k = 0; k < CSPH_DIM; k++) fb->du[k] += (k ? zb + AxialBackground(ctx, cb, eb, b->rho) : tb) * e[k];
   fb->dE -= eb / b->rho * Ps * Us;
 }
 
@@ -376,17 +389,17 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
                     zb = eb / b->rho;
     for (int k = 0; k < CSPH_DIM; k++) {
       const PetscReal fk = Ps * n[k] - nn * ts[k];
-      fa->du[k] += (k ? za : ta) * fk;
-      fb->du[k] -= (k ? zb : tb) * fk;
+      fa->du[k] += k ? za * fk + AxialBackground(ctx, ca, ea, a->rho) * n[k] : ta * fk;
+      fb->du[k] -= k ? zb * fk + AxialBackground(ctx, cb, eb, b->rho) * n[k] : tb * fk;
       us[k] = Us * n[k] / (nn * nn) + vs[k]; /* the contact velocity vector */
     }
     fa->dE += ea / a->rho * Pw;
     fb->dE -= eb / b->rho * Pw;
   } else {
     const PetscReal ta = ca / a->rho * Ps, tb = cb / b->rho * Ps, za = ea / a->rho * Ps, zb = eb / b->rho * Ps;
-    for (int k = 0; k < CSPH_DIM; k++) fa->du[k] += (k ? za : ta) * n[k];
+    for (int k = 0; k < CSPH_DIM; k++) fa->du[k] += (k ? za + AxialBackground(ctx, ca, ea, a->rho) : ta) * n[k];
     fa->dE += ea / a->rho * Ps * Us;
-    for (int k = 0; k < CSPH_DIM; k++) fb->du[k] -= (k ? zb : tb) * n[k];
+    for (int k = 0; k < CSPH_DIM; k++) fb->du[k] -= (k ? zb + AxialBackground(ctx, cb, eb, b->rho) : tb) * n[k];
     fb->dE -= eb / b->rho * Ps * Us;
   }
   if (kgc) {
@@ -483,6 +496,7 @@ PetscErrorCode CsphRHSPairs(CsphRHS *r)
   ctx.nreal    = r->rec.nown + r->rec.nhalo;
   ctx.split    = (PetscBool)(ph->strain == CSPH_STRAIN_SPLIT);
   ctx.exchange = (PetscBool)(ph->scheme.conservative && ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE);
+  ctx.pbg      = r->pbg;
   ctx.rho0     = r->k.rho0;
   ctx.ss       = r->ss;
   ctx.sacc     = r->sacc;
