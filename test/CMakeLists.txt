@@ -169,11 +169,18 @@ add_test(NAME compaction COMMAND ${PY} ${SRC}/test/check_compaction.py $<TARGET_
 
 # a short free-air blast (issue 15): 1 kg TNT in r-z reduced to 1.2 m, one gauge at Z = 1 on the 45-degree
 # ray; the run must finish (it failed at 1.03 ms before the near-axis fixes of docs/method-notes.md 16)
-# and the gauge report arrival, peak and impulse. Peak measured -45.5 % against Kingery-Bulmash at this
+# and the gauge report arrival, peak and impulse. Peak measured -49.5 % against Kingery-Bulmash at this
 # size (2.8 particles per charge radius; the issue's 15 % is scripts/blast's goal at finer sizes): the
-# 50 % bound guards the magnitude, not that goal
+# 50 % bound guards the magnitude, not that goal (-42 ... -50 % with dx changed by 1.3 %: the sampled peak of a
+# front three spacings wide)
 add_test(NAME blast_gauge COMMAND ${PY} ${SRC}/test/check_blast.py $<TARGET_FILE:csph_exe>
          ${SRC}/cases/blast_free_air.opts ${CMAKE_BINARY_DIR}/test-output/blast_gauge 0.5)
+
+# the same blast across the graded lattice (issue 15, item 3): a gauge in the uniform core and one past
+# R0 (local spacing 1.18 dx) against the uniform lattice; the core's peak must agree to 1e-3 (measured
+# 4e-5: nothing comes back from the seam), the outer one within the issue's 5 % (measured -2.5 %)
+add_test(NAME graded_blast COMMAND ${PY} ${SRC}/test/check_graded_blast.py $<TARGET_FILE:csph_exe>
+         ${SRC}/cases/blast_free_air.opts ${CMAKE_BINARY_DIR}/test-output/graded_blast 0.05)
 
 # two tin droplets colliding head-on (issue 13), reduced (dx 50 um, to 3 us): the harmonic scheme
 # keeps total z-momentum and energy to round-off over the run (measured 2e-16 and 6e-15 at 25 um
