@@ -1,6 +1,7 @@
 // Unit tests of the small pieces: limiters, the EOS round trip, the guarded symmetric inverse,
 // the self-image gradient law, the state layout, the field table, the deviatoric stress kinematics.
 #include <csph/stress.h>
+#include <csph/gauges.h>
 #include <catch2/catch.hpp>
 #include "helpers.hpp"
 #include <cmath>
@@ -432,4 +433,39 @@ TEST_CASE("Drucker-Prager yield: the Mohr-Coulomb compression meridian, none at 
   PetscOptionsInsertString(nullptr, "-csph_materials sand -csph_material_sand_eos p_alpha -csph_material_sand_strength "
                                     "drucker_prager -csph_material_sand_poisson 0.25");
   CHECK(CsphMaterialsSetFromOptions(PETSC_COMM_WORLD, 0.0, &m) == CSPH_ERR_INPUT); // a sand names its friction angle
+}
+
+TEST_CASE("a gauge's positive phase is the one that holds the peak, not the noise before it", "[units][gauges]")
+{
+  // Readings every 1e-3: noise of +-2 (the lattice's, above the old 1e-3-of-ambient start) until t = 1,
+  // then a triangular pulse rising from 0 to 100 over [1, 1.1] and falling to 0 at 2, then to -10 at 2.1.
+  // Exact: peak 100 at 1.1, arrival (half the peak) 1.05, impulse 100 x 1 / 2 = 50, end 2; the trapezoids
+  // and the linear crossings are exact on this piecewise-linear record (to round-off).
+  CsphGauges g;
+  PetscMemzero(&g, sizeof(g));
+  g.n = 1;
+  std::vector<double> t, op;
+  for (int k = 0; k <= 3000; k++) {
+    const double tk = 1e-3 * k;
+    const double p  = k < 1000    ? 2.0 * std::sin(37.0 * k)
+                      : k <= 1100 ? 1000 * (tk - 1)
+                      : k <= 2000 ? 100 * (2 - tk) / 0.9
+                                  : -100 * std::fmin(tk - 2, 0.1);
+    t.push_back(tk);
+    op.push_back(p);
+  }
+  g.nrec = g.cap           = (PetscInt)t.size();
+  g.t                      = t.data();
+  g.op                     = op.data();
+  const CsphGaugeSummary s = CsphGaugesSummarise(&g, 0);
+  CHECK(s.peak == Approx(100).epsilon(1e-9));
+  CHECK(s.tpeak == Approx(1.1).margin(1e-9));
+  CHECK(s.arrival == Approx(1.05).margin(1e-9));
+  CHECK(s.impulse == Approx(50).epsilon(1e-9));
+  CHECK(s.end == Approx(2.0).margin(1e-9));
+  // a record that ends inside the phase: no end, the impulse up to the last reading
+  g.nrec                    = 1500;
+  const CsphGaugeSummary s2 = CsphGaugesSummarise(&g, 0);
+  CHECK(s2.end == -1);
+  CHECK(s2.impulse < 50);
 }

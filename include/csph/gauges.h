@@ -36,6 +36,12 @@ PETSC_EXTERN PetscErrorCode CsphGaugesPrepare(CsphGauges *g, MPI_Comm comm, cons
 /* One reading at time t from the n owned records (positions, h, V, r and P derived) */
 PETSC_EXTERN PetscErrorCode CsphGaugesRecord(CsphGauges *g, MPI_Comm comm, const CsphKernel *k, PetscInt n,
                                              const CsphPart *rec, PetscReal t);
+/* Peak overpressure and its time, the positive phase that holds it: arrival (half the peak), impulse and
+   end (the zero crossing after it); -1 for times not reached (no positive reading; a phase still open) */
+typedef struct {
+  PetscReal peak, tpeak, arrival, impulse, end;
+} CsphGaugeSummary;
+PETSC_EXTERN CsphGaugeSummary CsphGaugesSummarise(const CsphGauges *g, PetscInt i);
 /* The "gauges" member of run.json (rank 0), with its leading comma */
 PETSC_EXTERN void           CsphGaugesJSON(const CsphGauges *g, FILE *f);
 PETSC_EXTERN PetscErrorCode CsphGaugesDestroy(CsphGauges *g);

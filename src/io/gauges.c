@@ -105,15 +105,10 @@ static PetscReal Crossing(const CsphGauges *g, PetscInt i, PetscInt k)
   return g->t[k - 1] + (g->t[k] - g->t[k - 1]) * a / (a - b);
 }
 
-/* Peak, its positive phase and what it holds (include/csph/gauges.h); -1 for times not reached */
-typedef struct {
-  PetscReal peak, tpeak, arrival, impulse, end;
-} GaugeSummary;
-
-static GaugeSummary Summarise(const CsphGauges *g, PetscInt i)
+CsphGaugeSummary CsphGaugesSummarise(const CsphGauges *g, PetscInt i)
 {
-  GaugeSummary s  = {0, -1, -1, 0, -1};
-  PetscInt     kp = 0, k0, k1;
+  CsphGaugeSummary s  = {0, -1, -1, 0, -1};
+  PetscInt         kp = 0, k0, k1;
   if (!g->nrec) return s;
   for (PetscInt k = 0; k < g->nrec; k++)
     if (g->op[k * g->n + i] > g->op[kp * g->n + i]) kp = k;
@@ -144,7 +139,7 @@ void CsphGaugesJSON(const CsphGauges *g, FILE *f)
   if (!g->n) return;
   fprintf(f, ",\n  \"gauges\": [");
   for (PetscInt i = 0; i < g->n; i++) {
-    const GaugeSummary s = Summarise(g, i);
+    const CsphGaugeSummary s = CsphGaugesSummarise(g, i);
     fprintf(f, "%s\n    {\"x\": [", i ? "," : "");
     for (int d = 0; d < CSPH_DIM; d++) fprintf(f, "%s%.9g", d ? ", " : "", (double)g->x[i][d]);
     fprintf(f,
