@@ -190,6 +190,7 @@ rows += [
     (["-csph_limiter", "superbee"], "-csph_limiter", 1, True),
     (["-csph_reconstruction", "weno"], "-csph_reconstruction", 1, True),
     (["-csph_energy", "free"], "-csph_energy", 1, True),
+    (["-csph_h_max_weight", "some"], "-csph_h_max_weight", 1, True),
     (["-csph_bc_xlo", "sticky"], "-csph_bc_xlo", 1, True),
     (["-csph_material_gas_eos", "vdw"], "-csph_material_gas_eos", 1, True),
     (["-csph_material_gas_strength", "steel"], "-csph_material_gas_strength", 1, True),

@@ -182,13 +182,26 @@ TEST_CASE("conservative schemes conserve total momentum and energy to round-off 
       CHECK(rel[2] < 1e-13);
       CsphSimDestroy(&sim);
     }
-  for (const char *variant : kVariants) {
-    CsphSim *sim = MakeSim(Blob("planar", "harmonic") + variant);
+  for (const char *variant : kVariants)
+    for (const char *cap :
+         {"", " -csph_h_max 0.05",
+          " -csph_h_max 0.05 -csph_h_max_weight held"}) { /* the cap holds the whole lighter body (h 0.08) */
+      CsphSim *sim = MakeSim(Blob("planar", "harmonic") + variant + cap);
+      REQUIRE(sim);
+      Perturb(sim);
+      Imbalance(sim, rel);
+      INFO("planar" << variant << cap);
+      CHECK(rel[0] < 1e-13);
+      CHECK(rel[1] < 1e-13);
+      CHECK(rel[2] < 1e-13);
+      CsphSimDestroy(&sim);
+    }
+  for (const char *variant : kVariants) { /* at the cap (docs/method-notes.md 17): the pair weights V_q,a V_q,b */
+    CsphSim *sim = MakeSim(Blob("axisymmetric", "harmonic") + variant + " -csph_h_max 0.05 -csph_h_max_weight held");
     REQUIRE(sim);
     Perturb(sim);
     Imbalance(sim, rel);
-    INFO("planar" << variant);
-    CHECK(rel[0] < 1e-13);
+    INFO("axisymmetric, capped" << variant << ": z-momentum " << rel[1] << ", energy " << rel[2]);
     CHECK(rel[1] < 1e-13);
     CHECK(rel[2] < 1e-13);
     CsphSimDestroy(&sim);
@@ -412,4 +425,58 @@ TEST_CASE("a gas at rest on a graded lattice stays at rest next to the axis", "[
   CHECK(away[0] == away[1]); // the background only acts in the zone
   CHECK(near[0] <= away[0]);
   CHECK(near[1] > away[1]);
+}
+
+// A near-vacuum particle at the h cap: rho 1e-6 of the gas around it at the same pressure (e 1e6
+// times), in a periodic planar gas at rest and in uniform expansion U = x - x_c (div U = 2). Its own
+// V = m/(g rho) is 1e6 lattice cells; as a kernel weight it gave each neighbour a force and a strain
+// rate of the order of 1e6 pair terms (the blast centre's failure, docs/method-notes.md 17). At the
+// cap it weighs with the volume its h holds, and its neighbours see a gas with one weak particle.
+TEST_CASE("a near-vacuum particle at the h cap does not drive its neighbours", "[cap]")
+{
+  for (const char *variant : kVariants)
+    for (double alpha : {0.0, 1.0}) {
+      // lattice h = 1.2 dx = 0.012; the cap 0.0125 holds only the vacuum particle
+      CsphSim *sim = MakeSim(std::string(kGas) + variant +
+                             " -csph_geometry planar -csph_dx 0.01 -csph_domain 0,0.4,0,0.4 -csph_bc_xlo periodic "
+                             "-csph_bc_xhi periodic -csph_bc_ylo periodic -csph_bc_yhi periodic -csph_nbodies 1 "
+                             "-csph_body0_box 0,0.4,0,0.4 -csph_body0_rho 1 -csph_body0_p 1 -csph_h_max 0.0125 "
+                             "-csph_h_max_weight held");
+      REQUIRE(sim);
+      State       s = GetState(sim);
+      const Slots S(sim);
+      for (PetscInt i = 0; i < s.n; i++) {
+        PetscReal   *x  = &s.x[i * S.bs];
+        const double dx = x[S.x] - 0.205, dy = x[S.y] - 0.205, e = 2.5; /* P = 0.4 rho e = 1 */
+        x[S.ux]          = alpha * dx;
+        x[S.uy]          = alpha * dy;
+        const bool   vac = std::fabs(dx) < 0.004 && std::fabs(dy) < 0.004; /* the particle at (0.205, 0.205) */
+        const double ev = vac ? 1e6 * e : e, k = 0.5 * (x[S.ux] * x[S.ux] + x[S.uy] * x[S.uy]);
+        if (vac) x[S.eps] = std::log(1e6);
+        x[S.E] = ev + (sim->ph.energy == CSPH_ENERGY_INTERNAL ? 0.0 : k);
+        if (S.eint >= 0) x[S.eint] = ev;
+      }
+      RestoreState(sim, s);
+      auto   f     = Rhs(sim);
+      double force = 0, strain = 0;
+      for (PetscInt i = 0; i < NOwn(sim); i++) {
+        const CsphPart &p = Rec(sim, i);
+        // away from the box's edges, where the periodic images' velocities jump
+        if (p.rho < 1e-3 || std::fabs(p.x[0] - 0.205) > 0.12 || std::fabs(p.x[1] - 0.205) > 0.12) continue;
+        // h |dU/dt| / (P/rho) (the pressure is uniform: dU/dt = 0), and |d eps/dt - div U| / div U
+        // (alpha = 1) or h |d eps/dt| / c (rest)
+        force  = std::fmax(force, std::hypot(f[i * S.bs + S.ux], f[i * S.bs + S.uy]) * p.h);
+        strain = std::fmax(strain, alpha > 0 ? std::fabs(f[i * S.bs + S.eps] - 2.0) / 2.0
+                                             : std::fabs(f[i * S.bs + S.eps]) * p.h);
+      }
+      force  = GlobalMax(force);
+      strain = GlobalMax(strain);
+      INFO(variant << " alpha " << alpha << ": force " << force << ", strain " << strain);
+      // measured with the volume the cap holds: force 0.026-0.032, strain at most 0.09 (one of the
+      // ~12 neighbours weakened); with the particle's own V as its weight force 2.8e5-5.6e5 and, in
+      // expansion, strain 3.9e4-1.2e5 (MUSCL). Bounds: 3 times the measured
+      CHECK(force < 0.1);
+      CHECK(strain < 0.3);
+      CsphSimDestroy(&sim);
+    }
 }

@@ -32,7 +32,8 @@ typedef struct {
   const CsphMaterials   *mats;
   const CsphStateLayout *layout;
   PetscReal              eta, h_max, axis_zone, axis_blend;
-  PetscReal              t; /* time of the state (a programmed burn's fraction depends on it) */
+  PetscBool              cap_held; /* -csph_h_max_weight held */
+  PetscReal              t;        /* time of the state (a programmed burn's fraction depends on it) */
 } CsphDeriveCtx;
 
 PETSC_EXTERN PetscErrorCode CsphViewReserve(CsphView *v, PetscInt n, PetscBool records);
@@ -54,8 +55,8 @@ PETSC_EXTERN void CsphDeriveBurn(const CsphMaterials *mats, PetscReal t, const P
 PETSC_EXTERN void CsphDeriveRecords(const CsphStateLayout *L, PetscInt n, const PetscReal *st, const CsphView *v,
                                     const PetscInt *mat, CsphPart *rec);
 PETSC_EXTERN void CsphDeriveMeasures(const CsphGeometry *geom, PetscInt n, const PetscReal *mass, CsphPart *rec);
-PETSC_EXTERN PetscReal CsphDeriveSmoothing(const CsphGeometry *geom, PetscReal eta, PetscReal h_max, PetscInt n,
-                                           CsphPart *rec);
+PETSC_EXTERN PetscReal CsphDeriveSmoothing(const CsphGeometry *geom, PetscReal eta, PetscReal h_max, PetscBool held,
+                                           PetscInt n, CsphPart *rec);
 /* Local index of the lowest-id inadmissible particle among the first n (-1: none): rho > 0,
    c^2 >= 0 (the EOS flags c = -1), inside the geometry (r > 0), a finite state */
 PETSC_EXTERN PetscInt CsphDeriveFirstInadmissible(const CsphStateLayout *L, PetscInt n, const PetscReal *st,

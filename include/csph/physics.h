@@ -25,6 +25,10 @@ PETSC_EXTERN const char *CsphStrainNames[];
    pair factor, no energy source: total energy conserved; docs/method-notes.md 4). */
 typedef enum { CSPH_AXIS_ENERGY_BLEND = 0, CSPH_AXIS_ENERGY_EXCHANGE = 1 } CsphAxisEnergy;
 PETSC_EXTERN const char *CsphAxisEnergyNames[];
+/* What a particle at the h cap weighs with in the kernel sums: its own volume m/(g rho) (own), or
+   the volume its capped h holds, its rates scaled to match (held; docs/method-notes.md 17) */
+typedef enum { CSPH_CAP_OWN = 0, CSPH_CAP_HELD = 1 } CsphCapWeight;
+PETSC_EXTERN const char *CsphCapWeightNames[];
 
 typedef struct {
   const CsphGeometry *geom;
@@ -40,6 +44,7 @@ typedef struct {
   CsphAxisEnergy      axis_energy;
   PetscReal           axis_background; /* < 0: the lowest pressure of the state, at least 0 */
   PetscReal           dual_eta;
+  CsphCapWeight       cap_weight;
   CsphMaterials       mats;
 } CsphPhysics;
 

@@ -123,14 +123,24 @@ void CsphDeriveMeasures(const CsphGeometry *geom, PetscInt n, const PetscReal *m
   }
 }
 
-/* h = min(eta size(V, r), h_max) (2-D: size = sqrt of the cross-section); returns the largest. */
-PetscReal CsphDeriveSmoothing(const CsphGeometry *geom, PetscReal eta, PetscReal h_max, PetscInt n, CsphPart *rec)
+/* h = min(eta size(V, r), h_max) (2-D: size = sqrt of the cross-section); returns the largest.
+   With held (-csph_h_max_weight) a particle whose h the cap holds keeps as V, its weight in every
+   kernel sum, the volume that h can hold: V (h_max/h)^D, size being V^(1/D). A near-vacuum particle's own V grows
+   without bound while its kernel does not, and as a weight it made every neighbour's strain rate and gradient grow with
+   it (a blast centre at the cap: the neighbours expanded to rho = 1e-37 in 70 us); the particle's own rates are scaled
+   to match (CsphRHSEvaluate, docs/method-notes.md 17). */
+PetscReal CsphDeriveSmoothing(const CsphGeometry *geom, PetscReal eta, PetscReal h_max, PetscBool held, PetscInt n,
+                              CsphPart *rec)
 {
   PetscReal hmax = 0.0;
   for (PetscInt i = 0; i < n; i++) {
-    CsphPart *p = &rec[i];
-    p->h        = PetscMin(eta * geom->size(p->V, p->r), h_max);
-    hmax        = PetscMax(hmax, p->h);
+    CsphPart       *p  = &rec[i];
+    const PetscReal hu = eta * geom->size(p->V, p->r);
+    if (hu > h_max) {
+      p->h = h_max;
+      if (held) p->V *= PetscPowRealInt(h_max / hu, CSPH_DIM);
+    } else p->h = hu;
+    hmax = PetscMax(hmax, p->h);
   }
   return hmax;
 }
@@ -158,7 +168,7 @@ void CsphDerive(const CsphDeriveCtx *ctx, PetscInt n, PetscInt nown, const Petsc
   CsphDeriveStrength(ctx->mats, ctx->layout, st, v);
   CsphDeriveRecords(ctx->layout, n, st, v, k->mat, rec);
   CsphDeriveMeasures(ctx->geom, n, k->mass, rec);
-  *hmax = CsphDeriveSmoothing(ctx->geom, ctx->eta, ctx->h_max, n, rec);
+  *hmax = CsphDeriveSmoothing(ctx->geom, ctx->eta, ctx->h_max, ctx->cap_held, n, rec);
   CsphDeriveBurn(ctx->mats, ctx->t, k->tl, k->rho0, v, rec);
   ctx->geom->axis_weight(ctx->scheme, ctx->axis_zone, ctx->axis_blend, n, rec);
   *bad = CsphDeriveFirstInadmissible(ctx->layout, nown, st, v, rec, k->id);

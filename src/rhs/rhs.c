@@ -325,6 +325,18 @@ PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
     const CsphSourceCtx sctx = {&ph->scheme, L, (PetscBool)(ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE), X};
     ph->geom->sources(&sctx, n, r->rec.p, F);
   }
+  /* a particle at the h cap weighs in the kernel sums with the volume V_q = s V its h holds
+     (CsphDeriveSmoothing): its rates are s times those computed, so that m_a dU_a = g V_q,a V_q,b
+     K W' P* stays antisymmetric pair by pair (momentum and energy exact) and its strain gives the
+     work P dV it exchanges; at rest in a uniform pressure the hoop term scales with the pair forces */
+  if (ph->cap_weight == CSPH_CAP_HELD && ph->h_max < PETSC_MAX_REAL)
+    for (PetscInt i = 0; i < n; i++) {
+      const CsphPart *p = &r->rec.p[i];
+      if (p->h < ph->h_max) continue;
+      const PetscReal s = ph->geom->g * p->rho * p->V / r->k.mass[i];
+      for (PetscInt c = 0; c < L->bs; c++)
+        if (c < L->x || c >= L->x + CSPH_DIM) F[i * L->bs + c] *= s;
+    }
   /* the internal energy from the same pair terms: de = dE - U.dU (the internal form in the energy
      slot, the dual form beside E) */
   if (L->energy == CSPH_ENERGY_INTERNAL)
