@@ -82,6 +82,7 @@ for opt in ["-csph_shock_s", "-csph_progress", "-csph_output_dt", "-csph_checkpo
     numeric(opt, valid=("zero",))
 numeric("-csph_body1_cut", valid=("zero",))  # cutting body 0 out of body 1 is valid
 numeric("-csph_dual_eta", valid=("zero",))  # 0: E - U^2/2 wherever it is not negative
+numeric("-csph_step_retries", valid=("zero",))  # 0: a failed step fails the run at once
 # the zone's background pressure: >= 0 a value, -1 the lowest pressure of the state; below -1, nan, inf, words refused
 rows += [(["-csph_axis_background", v] if v is not None else ["-csph_axis_background"], "-csph_axis_background", 1, True)
          for v in ("-2", "nan", "inf", "abc", None)]

@@ -3,10 +3,13 @@
 # "csph: run failed" line naming the particle (id, position, state), time and step; run.json
 # marked failed; the snapshots written before the failure intact (t = 0 readable) plus a final
 # snapshot in the XDMF series; a checkpoint of the last good state that restarts (CFL 0.3).
+# Both provoked failures run with -csph_step_retries 0: the default redoes a failed step with half
+# the step up to 4 times, which carries Sod at CFL 5 further and LeBlanc (total energy, acoustic
+# solver) to its end; that LeBlanc run is checked last (it must finish and report its retries).
 set -u
 exe=$1; case=$2; out=$3
 rm -rf "$out"
-err=$(mpiexec -n 2 "$exe" -options_file "$case" -csph_cfl 5 -csph_output "$out" -csph_progress 0 -csph_reconstruction none -csph_correction none 2>&1 >/dev/null); rc=$?
+err=$(mpiexec -n 2 "$exe" -options_file "$case" -csph_cfl 5 -csph_step_retries 0 -csph_output "$out" -csph_progress 0 -csph_reconstruction none -csph_correction none 2>&1 >/dev/null); rc=$?
 fail=0
 echo "$err"
 [ $rc -eq 3 ] || { echo "FAIL: exit code $rc, expected 3"; fail=1; }
@@ -37,7 +40,7 @@ mpiexec -n 2 "$exe" -options_file "$case" -csph_restart "$out/checkpoint.h5" -cs
 # it with a smaller CFL runs on, and drops the failed snapshot from the series.
 lb="$(dirname "$case")/leblanc.opts"
 rm -rf "$out/lb"
-mpiexec -n 2 "$exe" -options_file "$lb" -csph_energy total -csph_riemann acoustic -csph_t_end 0.5 -csph_output "$out/lb" -csph_progress 0 > /dev/null 2>&1; rc=$?
+mpiexec -n 2 "$exe" -options_file "$lb" -csph_energy total -csph_riemann acoustic -csph_step_retries 0 -csph_t_end 0.5 -csph_output "$out/lb" -csph_progress 0 > /dev/null 2>&1; rc=$?
 [ $rc -eq 3 ] || { echo "FAIL: LeBlanc (total energy, acoustic) exit code $rc, expected 3"; fail=1; }
 /usr/bin/python3 - "$out/lb" <<'PY' || fail=1
 import sys, h5py, numpy as np
@@ -53,5 +56,13 @@ import sys, re
 times = [float(t) for t in re.findall(r'<Time Value="([^"]+)"', open(sys.argv[1] + "/leblanc.xmf").read())]
 print(f"after the restart the series holds {len(times)} snapshots at increasing times: {times[:3]} ...")
 assert all(b > a for a, b in zip(times, times[1:])), "a snapshot time repeats (the failed snapshot stayed in the series)"
+PY
+rm -rf "$out/lbr"
+mpiexec -n 2 "$exe" -options_file "$lb" -csph_energy total -csph_riemann acoustic -csph_t_end 0.5 -csph_output "$out/lbr" -csph_progress 0 > /dev/null 2>&1 || { echo "FAIL: LeBlanc (total energy, acoustic) with the default step retries did not finish"; fail=1; }
+/usr/bin/python3 - "$out/lbr" <<'PY' || fail=1
+import sys, json
+r = json.load(open(sys.argv[1] + "/run.json"))
+print(f"LeBlanc with step retries: {r['status']}, {r['steps']} steps, {r['step_retries']} retried")
+assert r["status"] == "finished" and r["step_retries"] > 0, "expected a finished run that retried a step"
 PY
 exit $fail

@@ -25,7 +25,9 @@ typedef struct {
   TS             ts;
   PetscBool      fixed; /* TSADAPTNONE: the CFL step */
   PetscReal      t_end, cfl, dt_min, progress_dt;
-  PetscReal      atol, rtol; /* of -ts_atol / -ts_rtol, scaled per state block */
+  PetscInt       max_retries; /* -csph_step_retries: a failed step is redone with half the step this often */
+  PetscInt       retries;     /* steps redone in this run segment */
+  PetscReal      atol, rtol;  /* of -ts_atol / -ts_rtol, scaled per state block */
   CsphScales     scales;
   CsphLoop       loop;
   PetscReal     *good; /* the last good state: checked, start of the current step */

@@ -56,6 +56,7 @@ typedef struct {
   PetscInt    particles, steps, steps_segment;
   PetscReal   t, wall, imbalance0, imbalance, imbalance_max;
   PetscInt    repartitions;
+  PetscInt    retries; /* steps redone with half the step (-csph_step_retries) */
 } CsphRunSummary;
 
 /* -csph_name, -csph_output, snapshot and checkpoint options; t_end for the default spacing */

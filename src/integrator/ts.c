@@ -65,6 +65,10 @@ PetscErrorCode CsphIntegratorSetFromOptions(MPI_Comm comm, CsphRHS *rhs, CsphInt
                             1e-12 * ti->t_end, &ti->dt_min, CSPH_RANGE(0.0, ti->t_end, PETSC_TRUE, PETSC_FALSE), NULL));
   PetscCall(CsphOptionsReal("-csph_progress", "Wall seconds between progress lines (0: none)", 5.0, &ti->progress_dt,
                             CSPH_NONNEGATIVE, NULL));
+  PetscCall(CsphOptionsInt("-csph_step_retries",
+                           "A step that ends in an inadmissible state (or an adaptive TS rejects) is redone from the "
+                           "last good state with half the step, at most this many times (0: fail at once)",
+                           4, &ti->max_retries, 0, 30, NULL));
   PetscOptionsEnd();
   PetscCall(TSCreate(comm, &ti->ts));
   PetscCall(TSSetProblemType(ti->ts, TS_NONLINEAR));

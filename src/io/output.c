@@ -401,8 +401,9 @@ PetscErrorCode CsphOutputFinish(CsphOutput *o, const CsphRunSummary *s)
             (double)(a->energy != 0 ? (b->energy - a->energy) / PetscAbsReal(a->energy) : 0), o->reference, o->name);
     fprintf(f,
             "  \"balance\": \"%s\",\n  \"imbalance_initial\": %.4f,\n  \"imbalance_final\": %.4f,\n  "
-            "\"imbalance_max\": %.4f,\n  \"repartitions\": %d,\n",
-            s->balance, (double)s->imbalance0, (double)s->imbalance, (double)s->imbalance_max, (int)s->repartitions);
+            "\"imbalance_max\": %.4f,\n  \"repartitions\": %d,\n  \"step_retries\": %d,\n",
+            s->balance, (double)s->imbalance0, (double)s->imbalance, (double)s->imbalance_max, (int)s->repartitions,
+            (int)s->retries);
     fprintf(f,
             "  \"density_error_worst\": %.6e,\n  \"density_error_worst_time\": %.9g,\n  "
             "\"particle_steps_per_second_per_core\": %.6e,\n  \"peak_rss_bytes\": %.0f,\n  \"bytes_per_particle\": "

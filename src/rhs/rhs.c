@@ -325,7 +325,7 @@ PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
     const CsphSourceCtx sctx = {&ph->scheme, L, (PetscBool)(ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE), X};
     ph->geom->sources(&sctx, n, r->rec.p, F);
   }
-  /* a particle at the h cap weighs in the kernel sums with the volume V_q = s V its h holds
+  /* held: a particle at the h cap weighs in the kernel sums with the volume V_q = s V its h holds
      (CsphDeriveSmoothing): its rates are s times those computed, so that m_a dU_a = g V_q,a V_q,b
      K W' P* stays antisymmetric pair by pair (momentum and energy exact) and its strain gives the
      work P dV it exchanges; at rest in a uniform pressure the hoop term scales with the pair forces */
@@ -336,6 +336,10 @@ PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
       const PetscReal s = ph->geom->g * p->rho * p->V / r->k.mass[i];
       for (PetscInt c = 0; c < L->bs; c++)
         if (c < L->x || c >= L->x + CSPH_DIM) F[i * L->bs + c] *= s;
+      /* ... but for the hoop strain U^r/r: the torus's own volume change, not a kernel sum. Scaled, it
+         left a capped particle closing on the axis uncompressed, so its cross-section V/r and with it
+         h_u grew, s fell further and the particle went inert onto the axis (the sand tube at 77 us) */
+      if (ph->geom->axis) F[i * L->bs + L->eps] += (1.0 - s) * p->u[0] / p->r;
     }
   /* the internal energy from the same pair terms: de = dE - U.dU (the internal form in the energy
      slot, the dual form beside E) */

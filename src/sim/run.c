@@ -86,6 +86,7 @@ static PetscErrorCode Finish(CsphSim *sim, const char *status, PetscReal t)
   s.imbalance     = sim->part.imbalance;
   s.imbalance_max = sim->part.imbalance_max;
   s.repartitions  = sim->part.repartitions;
+  s.retries       = ti->retries;
   PetscCall(CsphOutputFinish(&sim->out, &s));
   PetscFunctionReturn(0);
 }
@@ -179,9 +180,14 @@ static PetscErrorCode Step(CsphSim *sim, Vec X, PetscInt n, PetscBool *ok, CsphF
       }
     }
     PetscCall(VecGetArray(X, &x));
-    if (!ti->fixed && attempt < 10 && 0.5 * dt >= ti->dt_min) { /* again from the last good state */
+    /* again from the last good state with half the step: a particle a step throws off a wall or the axis
+       (its image's push growing as 1/distance) takes the step's whole velocity change before the CFL
+       limit, which sees only its speed, can follow (the sand tube's jet head at the top wall) */
+    if (attempt < ti->max_retries && 0.5 * dt >= ti->dt_min) {
       *L = good;
       dt *= 0.5;
+      ti->retries++;
+      PetscCall(PetscInfo(ti->ts, "csph: step %" PetscInt_FMT " retried with dt = %g\n", good.step, (double)dt));
       PetscCall(PetscArraycpy(x, ti->good, (size_t)n * bs));
       PetscCall(VecRestoreArray(X, &x));
       continue;
