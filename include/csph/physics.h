@@ -44,7 +44,7 @@ typedef struct {
   CsphAxisEnergy      axis_energy;
   PetscReal           axis_background; /* < 0: the lowest pressure of the state, at least 0 */
   PetscReal           dual_eta;
-  CsphCapWeight       cap_weight;
+  PetscInt            cap_weight; /* CSPH_CAP_* */
   CsphMaterials       mats;
 } CsphPhysics;
 

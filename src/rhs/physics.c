@@ -46,15 +46,12 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
   PetscCall(CsphOptionsReal("-csph_h_max",
                             "Largest smoothing length (near-vacuum particles would otherwise reach everything)",
                             PETSC_MAX_REAL, &ph->h_max, CSPH_POSITIVE, NULL));
-  {
-    PetscInt cw = CSPH_CAP_OWN;
-    PetscCall(CsphOptionsChoice("-csph_h_max_weight",
-                                "Weight of a particle at -csph_h_max in the kernel sums: own (its volume m/(g rho)) or "
-                                "held (the volume its h holds, its rates scaled: conservative, and a density floor "
-                                "m/(g r (h_max/eta)^2); docs/method-notes.md 17)",
-                                CsphCapWeightNames, &cw, NULL));
-    ph->cap_weight = (CsphCapWeight)cw;
-  }
+  ph->cap_weight = CSPH_CAP_OWN;
+  PetscCall(CsphOptionsChoice("-csph_h_max_weight",
+                              "Weight of a particle at -csph_h_max in the kernel sums: own (its volume m/(g rho)) or "
+                              "held (the volume its h holds, its rates scaled: conservative, and a density floor "
+                              "m/(g r (h_max/eta)^2); docs/method-notes.md 17)",
+                              CsphCapWeightNames, &ph->cap_weight, NULL));
   PetscCall(CsphOptionsReal("-csph_axis_zone",
                             "Near-axis zone r < zone h where parshikov2000 is used (units of h; >= 2, the kernel "
                             "support, so axis ghosts only meet the parshikov2000 scheme)",
