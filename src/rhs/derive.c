@@ -125,10 +125,10 @@ void CsphDeriveMeasures(const CsphGeometry *geom, PetscInt n, const PetscReal *m
 
 /* h = min(eta size(V, r), h_max) (2-D: size = sqrt of the cross-section); returns the largest.
    With held (-csph_h_max_weight) a particle whose h the cap holds keeps as V, its weight in every
-   kernel sum, the volume that h can hold: V (h_max/h)^D, size being V^(1/D). A near-vacuum particle's own V grows
-   without bound while its kernel does not, and as a weight it made every neighbour's strain rate and gradient grow with
-   it (a blast centre at the cap: the neighbours expanded to rho = 1e-37 in 70 us); the particle's own rates are scaled
-   to match (CsphRHSEvaluate, docs/method-notes.md 17). */
+   kernel sum, the volume that h can hold: V (h_max/h_u)^D, h_u = eta size(V, r) and size being V^(1/D). A near-vacuum
+   particle's own V grows without bound while its kernel does not, and as a weight it made every neighbour's strain rate
+   and gradient grow with it (a blast centre at the cap: the neighbours expanded to rho = 1e-37 in 70 us); the
+   particle's own rates are scaled to match (CsphRHSEvaluate, docs/method-notes.md 17). */
 PetscReal CsphDeriveSmoothing(const CsphGeometry *geom, PetscReal eta, PetscReal h_max, PetscBool held, PetscInt n,
                               CsphPart *rec)
 {
