@@ -184,8 +184,8 @@ TEST_CASE("conservative schemes conserve total momentum and energy to round-off 
     }
   for (const char *variant : kVariants)
     for (const char *cap :
-         {"", " -csph_h_max 0.05",
-          " -csph_h_max 0.05 -csph_h_max_weight held"}) { /* the cap holds the whole lighter body (h 0.08) */
+         {"", " -csph_h_max 0.036", " -csph_h_max 0.036 -csph_h_max_weight held"}) { /* h = 1.2 dx e^(eps/2), eps within
+                                                                                        0.1: the cap holds about half */
       CsphSim *sim = MakeSim(Blob("planar", "harmonic") + variant + cap);
       REQUIRE(sim);
       Perturb(sim);
@@ -197,7 +197,7 @@ TEST_CASE("conservative schemes conserve total momentum and energy to round-off 
       CsphSimDestroy(&sim);
     }
   for (const char *variant : kVariants) { /* at the cap (docs/method-notes.md 17): the pair weights V_q,a V_q,b */
-    CsphSim *sim = MakeSim(Blob("axisymmetric", "harmonic") + variant + " -csph_h_max 0.05 -csph_h_max_weight held");
+    CsphSim *sim = MakeSim(Blob("axisymmetric", "harmonic") + variant + " -csph_h_max 0.036 -csph_h_max_weight held");
     REQUIRE(sim);
     Perturb(sim);
     Imbalance(sim, rel);
