@@ -159,3 +159,53 @@ TEST_CASE("every pair within the kernel support is visited once (periodic sides,
       CsphSimDestroy(&sim);
     }
 }
+
+namespace {
+void MarkGhost(const CsphPart *a, const CsphPart *b, void *ctx)
+{
+  auto          *c = (std::pair<std::vector<char> *, CsphSim *> *)ctx;
+  const PetscInt n = c->second->rhs.rec.nown, nreal = n + c->second->rhs.rec.nhalo;
+  const PetscInt s[2] = {a->src, b->src};
+  for (int q = 0; q < 2; q++) // a halo ghost (not a mirror) paired with an owned particle
+    if (s[q] >= n && s[q] < nreal && s[1 - q] < n) (*c->first)[s[q] - n] = 1;
+}
+} // namespace
+
+TEST_CASE("the halo sends a particle only as far as it and the receiving cell reach", "[neighbours][halo]")
+{
+  // A periodic box whose right quarter is expanded (h four times the rest): the coarse cells are
+  // sized for that h. Sending every particle of a cell next to another rank (or across a period)
+  // the cell's whole width, as before this test, gave 5.4 ghosts per ghost that any owned particle
+  // pairs with on 1 rank (the periodic images), 6.6 on 2, 7.6 on 3; a reach that follows each
+  // particle's h and the largest h of the receiving cell gives 1.9, 2.1, 2.2 (measured). The bound
+  // 3 lies between.
+  CsphSim *sim = MakeSim(
+    " -csph_materials gas -csph_progress 0 -csph_dx 0.01 -csph_nbodies 1 -csph_body0_rho 1"
+    " -csph_body0_p 1 -csph_geometry planar -csph_domain 0,0.4,0,0.4 -csph_bc_xlo periodic"
+    " -csph_bc_xhi periodic -csph_bc_ylo periodic -csph_bc_yhi periodic -csph_body0_box 0,0.4,0,0.4");
+  REQUIRE(sim);
+  {
+    State         s = GetState(sim);
+    const Slots   S(sim);
+    CsphDeriveCtx dctx;
+    CsphConstants k;
+    for (PetscInt i = 0; i < s.n; i++) s.x[i * S.bs + S.eps] = s.x[i * S.bs + S.x] > 0.3 ? 2.8 : 0.0;
+    CsphSimDeriveCtx(sim, &dctx);
+    CsphParticlesGetConstants(&sim->P, &k);
+    CsphStepCheck(&sim->ti, &dctx, &sim->dom, s.n, s.x, &k, 0.0);
+    CsphParticlesRestoreConstants(&sim->P, &k);
+    RestoreState(sim, s);
+    REQUIRE(CsphSimRedistribute(sim) == 0);
+  }
+  Rhs(sim);
+  std::vector<char>                         used(sim->rhs.rec.nhalo + 1, 0);
+  std::pair<std::vector<char> *, CsphSim *> ctx(&used, sim);
+  REQUIRE(CsphRHSVisitPairs(&sim->rhs, MarkGhost, &ctx) == 0);
+  long long cnt[2] = {(long long)sim->rhs.rec.nhalo, 0};
+  for (PetscInt q = 0; q < sim->rhs.rec.nhalo; q++) cnt[1] += used[q];
+  MPI_Allreduce(MPI_IN_PLACE, cnt, 2, MPI_LONG_LONG, MPI_SUM, PETSC_COMM_WORLD);
+  INFO(cnt[0] << " ghosts, " << cnt[1] << " of them paired with an owned particle");
+  REQUIRE(cnt[1] > 0);
+  CHECK((double)cnt[0] / (double)cnt[1] < 3.0);
+  CsphSimDestroy(&sim);
+}

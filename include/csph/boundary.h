@@ -73,10 +73,12 @@ static inline PetscInt64 CsphRecordKey(PetscInt id, PetscInt code)
   return CSPH_MIRROR_KINDS * (CSPH_IMAGE_CODES * (PetscInt64)id + code);
 }
 
-/* Mirror ghosts of owned and halo records (and of earlier mirrors, for corners) within `reach`
-   of a wall or the axis: position reflected, vectors by their parity, geometry's volume rule. */
+/* Mirror ghosts of owned and halo records (and of earlier mirrors, for corners) that a particle can
+   reach across a wall or the axis: a record of smoothing length h within support (h + hmax)/2 of it
+   (its image is at least that far from every particle: a pair's distance across a wall is the sum
+   of the two distances to it). Position reflected, vectors by their parity, geometry's volume rule. */
 PETSC_EXTERN PetscErrorCode CsphAddMirrors(const CsphDomain *d, const CsphGeometry *geom, const CsphStateLayout *L,
-                                           PetscReal reach, CsphRecords *r);
+                                           PetscReal support, PetscReal hmax, CsphRecords *r);
 
 #ifdef __cplusplus
 }

@@ -5,8 +5,11 @@
    margin for growth of h, plus the relative motion allowed by the CFL limit). Each coarse cell
    has an owner rank; a particle lives on the owner of its cell and is sent as a halo ghost to
    the owners of the 3^DIM - 1 surrounding cells (wrapping periodic sides, with the shift the
-   receiver adds). The halo is a PetscSF from owned particles (roots) to ghost slots (leaves),
-   broadcast at every RHS evaluation so each RK stage sees current neighbour states. */
+   receiver adds) whose particles it can reach: a particle b goes to cell c only if it lies within
+   CsphHaloAllow(h_b) + CsphHaloAllow(H_c) of c's box, H_c the largest h in c, so that a few large
+   h do not make every cell send its whole width (docs/method-notes.md 8). The halo is a PetscSF
+   from owned particles (roots) to ghost slots (leaves), broadcast at every RHS evaluation so each
+   RK stage sees current neighbour states. */
 #ifndef CSPH_HALO_H
 #define CSPH_HALO_H
 #include <petscsf.h>
@@ -41,13 +44,24 @@ typedef struct {
   PetscInt        step; /* for the "repartitioned" message */
 } CsphPartition;
 
+/* The distance a particle of smoothing length h may need, counted from its own side, to every
+   particle it can interact with until the next halo build: half the kernel support with 25 % growth
+   of h, plus its own motion, at most CFL h per step. A pair (a, b) is covered while
+   support (h_a + h_b)/2 + |dx_a| + |dx_b| <= allow(h_a0) + allow(h_b0) (0 at the build). */
+static inline PetscReal CsphHaloAllow(const CsphPartition *p, PetscReal h)
+{
+  return h * (0.625 * p->support + PetscMin(p->cfl, 1.0));
+}
+
 /* Ghost copies of other ranks' (and periodic images of own) particles within reach. */
 typedef struct {
   PetscSF      sf; /* roots: owned particles; leaves: halo slots */
   PetscInt     nown, nleaf;
-  PetscReal   *shift;                    /* nleaf x DIM periodic shift added on arrival */
-  PetscInt    *scode;                    /* per leaf: CsphImageCode of the shift */
-  PetscReal    kreach[CSPH_DIM];         /* distance covered by the halo along each coordinate */
+  PetscReal   *shift;            /* nleaf x DIM periodic shift added on arrival */
+  PetscInt    *scode;            /* per leaf: CsphImageCode of the shift */
+  PetscReal    kreach[CSPH_DIM]; /* distance covered by the halo along each coordinate */
+  PetscReal   *allow;            /* per owned particle: CsphHaloAllow of its h at the build */
+  PetscInt     cap_allow;
   MPI_Datatype state_type, grad_type[2]; /* the gradient records: of the gas quantities, of the stress */
   size_t       grad_bytes[2];
 } CsphHalo;
@@ -68,9 +82,10 @@ PETSC_EXTERN PetscErrorCode CsphPartitionDestroy(CsphPartition *p);
 PETSC_EXTERN PetscErrorCode CsphDecompose(CsphPartition *part, const CsphDomain *dom, PetscReal hmax, CsphParticles *P);
 
 PETSC_EXTERN PetscErrorCode CsphHaloCreate(CsphHalo *h);
-/* The halo SF after a migration, and the constants of owned + halo particles into k. */
+/* The halo SF after a migration, and the constants of owned + halo particles into k; hs[i * stride]
+   is the smoothing length of owned particle i. */
 PETSC_EXTERN PetscErrorCode CsphHaloBuild(const CsphPartition *part, const CsphDomain *dom, CsphParticles *P,
-                                          CsphHalo *h, CsphConstants *k);
+                                          const PetscReal *hs, PetscInt stride, CsphHalo *h, CsphConstants *k);
 /* Stage state rows of the halo: X (owned rows) broadcast into g, then the periodic shifts. */
 PETSC_EXTERN PetscErrorCode CsphHaloState(CsphHalo *h, const CsphStateLayout *L, const PetscReal *X, PetscReal *g);
 /* Gradient records of owned particles into the halo slots after them. */

@@ -85,8 +85,14 @@ PetscErrorCode CsphRecordsDestroy(CsphRecords *r)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CsphAddMirrors(const CsphDomain *d, const CsphGeometry *geom, const CsphStateLayout *L, PetscReal reach,
-                              CsphRecords *r)
+/* whether record p's image across the plane x_k = wpos can be within the support of any particle */
+static inline PetscBool InReach(const CsphPart *p, int k, PetscReal wpos, PetscReal support, PetscReal hmax)
+{
+  return (PetscBool)(PetscAbsReal(p->x[k] - wpos) < 0.5 * support * (p->h + hmax));
+}
+
+PetscErrorCode CsphAddMirrors(const CsphDomain *d, const CsphGeometry *geom, const CsphStateLayout *L,
+                              PetscReal support, PetscReal hmax, CsphRecords *r)
 {
   PetscInt         n  = r->nown + r->nhalo;
   const CsphParity pu = L->block[1].parity; /* velocity */
@@ -97,10 +103,10 @@ PetscErrorCode CsphAddMirrors(const CsphDomain *d, const CsphGeometry *geom, con
       if (!CsphDomainMirror(d, k, s)) continue;
       const PetscReal wpos = s == 0 ? d->lo[k] : d->hi[k];
       PetscInt        add = 0, m = n;
-      for (PetscInt i = 0; i < n; i++) add += PetscAbsReal(r->p[i].x[k] - wpos) < reach;
+      for (PetscInt i = 0; i < n; i++) add += InReach(&r->p[i], k, wpos, support, hmax);
       PetscCall(CsphRecordsReserve(r, n + add));
       for (PetscInt i = 0; i < n; i++) {
-        if (!(PetscAbsReal(r->p[i].x[k] - wpos) < reach)) continue;
+        if (!InReach(&r->p[i], k, wpos, support, hmax)) continue;
         CsphPart *g = &r->p[m];
         *g          = r->p[i];
         g->x[k]     = 2.0 * wpos - g->x[k];

@@ -48,12 +48,27 @@ static PetscErrorCode HaloConstants(CsphHalo *h, CsphParticles *P, CsphConstants
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode CsphHaloBuild(const CsphPartition *p, const CsphDomain *dom, CsphParticles *P, CsphHalo *h,
-                             CsphConstants *k)
+/* Distance from x to the box of the (unwrapped) coarse cell j; the outermost cells of an open side
+   reach to infinity (particles past the grid are binned into them) */
+static PetscReal CellGap(const CsphPartition *p, const CsphDomain *dom, const PetscInt j[CSPH_DIM], const PetscReal *x)
+{
+  PetscReal g2 = 0;
+  for (int d = 0; d < CSPH_DIM; d++) {
+    const PetscBool per = CsphDomainPeriodic(dom, d);
+    const PetscReal lo  = !per && j[d] <= 0 ? PETSC_MIN_REAL : p->lo[d] + j[d] * p->csize[d];
+    const PetscReal hi  = !per && j[d] >= p->nc[d] - 1 ? PETSC_MAX_REAL : p->lo[d] + (j[d] + 1) * p->csize[d];
+    const PetscReal g   = x[d] < lo ? lo - x[d] : (x[d] > hi ? x[d] - hi : 0.0);
+    g2 += g * g;
+  }
+  return PetscSqrtReal(g2);
+}
+
+PetscErrorCode CsphHaloBuild(const CsphPartition *p, const CsphDomain *dom, CsphParticles *P, const PetscReal *hs,
+                             PetscInt stride, CsphHalo *h, CsphConstants *k)
 {
   const CsphStateLayout *L = &P->layout;
-  PetscInt               n, nsend = 0, cap, nrecv = 0, kmax[CSPH_DIM], nblock = 1;
-  PetscReal             *st;
+  PetscInt               n, nsend = 0, cap, nrecv = 0, kmax[CSPH_DIM], nblock = 1, ncell = 1, *cellof;
+  PetscReal             *st, *hcell;
   HaloSend              *send, *mine;
   PetscMPIInt           *scount, *rcount, *sdispl, *rdispl, np = p->nranks;
   PetscInt              *sbuf, *rbuf;
@@ -74,16 +89,36 @@ PetscErrorCode CsphHaloBuild(const CsphPartition *p, const CsphDomain *dom, Csph
     nblock *= 2 * kmax[d] + 1;
   }
   PetscCall(PetscMalloc1(nblock, &mine));
+  /* the largest h in each coarse cell, over all ranks */
+  for (int d = 0; d < CSPH_DIM; d++) ncell *= p->nc[d];
+  PetscCall(PetscCalloc1(ncell, &hcell));
+  PetscCall(PetscMalloc1(n + 1, &cellof));
+  if (n > h->cap_allow) {
+    PetscCall(PetscFree(h->allow));
+    h->cap_allow = n + n / 8 + 64;
+    PetscCall(PetscMalloc1(h->cap_allow, &h->allow));
+  }
   for (PetscInt i = 0; i < n; i++) {
-    PetscInt ic[CSPH_DIM], nm = 0;
+    PetscInt c = 0;
+    for (int d = CSPH_DIM - 1; d >= 0; d--) {
+      const PetscInt q = (PetscInt)PetscFloorReal((st[i * L->bs + L->x + d] - p->lo[d]) / p->csize[d]);
+      c                = c * p->nc[d] + PetscMin(PetscMax(q, 0), p->nc[d] - 1);
+    }
+    cellof[i]   = c;
+    hcell[c]    = PetscMax(hcell[c], hs[i * stride]);
+    h->allow[i] = CsphHaloAllow(p, hs[i * stride]);
+  }
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, hcell, ncell, MPIU_REAL, MPIU_MAX, p->comm));
+  for (PetscInt i = 0; i < n; i++) {
+    PetscInt ic[CSPH_DIM], nm = 0, rem0 = cellof[i];
     for (int d = 0; d < CSPH_DIM; d++) {
-      const PetscInt c = (PetscInt)PetscFloorReal((st[i * L->bs + L->x + d] - p->lo[d]) / p->csize[d]);
-      ic[d]            = PetscMin(PetscMax(c, 0), p->nc[d] - 1);
+      ic[d] = rem0 % p->nc[d];
+      rem0 /= p->nc[d];
     }
     for (PetscInt b = 0; b < nblock; b++) {
-      PetscInt j[CSPH_DIM], sh[CSPH_DIM], rem = b, ok = 1, cell = 0;
+      PetscInt j[CSPH_DIM], ju[CSPH_DIM], sh[CSPH_DIM], rem = b, ok = 1, cell = 0;
       for (int d = 0; d < CSPH_DIM; d++) { /* offsets in -kmax..kmax, x fastest */
-        j[d] = ic[d] + rem % (2 * kmax[d] + 1) - kmax[d];
+        j[d] = ju[d] = ic[d] + rem % (2 * kmax[d] + 1) - kmax[d];
         rem /= 2 * kmax[d] + 1;
         sh[d] = 0;
         if (j[d] >= 0 && j[d] < p->nc[d]) continue;
@@ -101,6 +136,8 @@ PetscErrorCode CsphHaloBuild(const CsphPartition *p, const CsphDomain *dom, Csph
       PetscBool zero = PETSC_TRUE;
       for (int d = 0; d < CSPH_DIM; d++) zero = (PetscBool)(zero && sh[d] == 0);
       if (dest == p->rank && zero) continue;
+      if (hcell[cell] <= 0.0) continue; /* nobody there to reach */
+      if (!(CellGap(p, dom, ju, &st[i * L->bs + L->x]) < h->allow[i] + CsphHaloAllow(p, hcell[cell]))) continue;
       for (PetscInt q = 0; q < nm && !dup; q++) {
         dup = mine[q].dest == dest;
         for (int d = 0; d < CSPH_DIM; d++) dup = dup && mine[q].sh[d] == sh[d];
@@ -122,6 +159,8 @@ PetscErrorCode CsphHaloBuild(const CsphPartition *p, const CsphDomain *dom, Csph
     for (PetscInt q = 0; q < nm; q++) send[nsend++] = mine[q];
   }
   PetscCall(PetscFree(mine));
+  PetscCall(PetscFree(hcell));
+  PetscCall(PetscFree(cellof));
   PetscCall(DMSwarmRestoreField(P->sw, CsphFields[CSPH_FLD_STATE].name, NULL, NULL, (void **)&st));
   qsort(send, nsend, sizeof(HaloSend), CmpSend);
 
@@ -206,6 +245,8 @@ PetscErrorCode CsphHaloDestroy(CsphHalo *h)
   PetscCall(PetscSFDestroy(&h->sf));
   PetscCall(PetscFree(h->shift));
   PetscCall(PetscFree(h->scode));
+  PetscCall(PetscFree(h->allow));
+  h->cap_allow = 0;
   if (h->state_type != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&h->state_type));
   for (int t = 0; t < 2; t++)
     if (h->grad_type[t] != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&h->grad_type[t]));

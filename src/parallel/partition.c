@@ -31,11 +31,10 @@ PetscErrorCode CsphPartitionDestroy(CsphPartition *p)
   PetscFunctionReturn(0);
 }
 
-/* Reach of the halo in units of h_max: support with 25% growth of h during a step, plus the
-   relative motion of two particles, at most 2 CFL h per step. */
+/* Reach of the halo: the farthest two particles of h_max can be and still interact in a step */
 static PetscReal HaloReach(const CsphPartition *p, PetscReal hmax)
 {
-  return hmax * (p->support * 1.25 + 2.0 * PetscMin(p->cfl, 1.0));
+  return 2.0 * CsphHaloAllow(p, hmax);
 }
 
 static inline PetscInt CoarseIndex(const CsphPartition *p, PetscInt d, PetscReal x)

@@ -161,7 +161,27 @@ PetscErrorCode CsphSimRedistribute(CsphSim *sim)
   PetscCall(CsphParticlesMigrate(&sim->P));
   PetscCall(PetscLogEventEnd(ti->ev_migrate, 0, 0, 0, 0));
   PetscCall(PetscLogEventBegin(ti->ev_decomp, 0, 0, 0, 0));
-  PetscCall(CsphHaloBuild(&sim->part, &sim->dom, &sim->P, &sim->halo, &sim->rhs.k));
+  {
+    /* the owned particles' h in their new order (the halo sends each only as far as it reaches);
+       the view then matches the swarm again */
+    CsphDeriveCtx    dctx;
+    CsphConstants    k;
+    PetscInt         n, bad;
+    PetscReal        hmax;
+    const PetscReal *st;
+    PetscCall(DMSwarmGetLocalSize(sim->P.sw, &n));
+    PetscCall(CsphParticlesGetConstants(&sim->P, &k));
+    PetscCall(DMSwarmGetField(sim->P.sw, CsphFields[CSPH_FLD_STATE].name, NULL, NULL, (void **)&st));
+    CsphSimDeriveCtx(sim, &dctx);
+    dctx.t = ti->loop.t;
+    PetscCall(CsphViewReserve(&ti->view, n, PETSC_TRUE));
+    ti->nview = n;
+    CsphDerive(&dctx, n, n, st, &k, &ti->view, ti->view.rec, &hmax, &bad);
+    PetscCall(DMSwarmRestoreField(sim->P.sw, CsphFields[CSPH_FLD_STATE].name, NULL, NULL, (void **)&st));
+    PetscCall(CsphParticlesRestoreConstants(&sim->P, &k));
+    PetscCall(CsphHaloBuild(&sim->part, &sim->dom, &sim->P, &ti->view.rec[0].h,
+                            (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal)), &sim->halo, &sim->rhs.k));
+  }
   PetscCall(PetscLogEventEnd(ti->ev_decomp, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
