@@ -45,6 +45,25 @@ inline void RestoreState(CsphSim *sim, State &s)
   DMSwarmRestoreField(sim->P.sw, "state", nullptr, nullptr, (void **)&s.x);
 }
 
+// A planar gas box of 0.4 x 0.4 periodic on all four sides, filled by body 0
+static const char *const kPeriodicBox =
+  " -csph_geometry planar -csph_domain 0,0.4,0,0.4 -csph_bc_xlo periodic -csph_bc_xhi periodic -csph_bc_ylo periodic"
+  " -csph_bc_yhi periodic -csph_body0_box 0,0.4,0,0.4";
+
+// After the state rows s were changed: the step check (largest h, for the coarse cells), then a new
+// decomposition and halo for them
+inline void Redistribute(CsphSim *sim, State &s)
+{
+  CsphDeriveCtx dctx;
+  CsphConstants k;
+  CsphSimDeriveCtx(sim, &dctx);
+  CsphParticlesGetConstants(&sim->P, &k);
+  CsphStepCheck(&sim->ti, &dctx, &sim->dom, s.n, s.x, &k, 0.0);
+  CsphParticlesRestoreConstants(&sim->P, &k);
+  RestoreState(sim, s);
+  REQUIRE(CsphSimRedistribute(sim) == 0);
+}
+
 // Owned particles, their records (after an RHS) and constants
 inline PetscInt NOwn(const CsphSim *sim)
 {

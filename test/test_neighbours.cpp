@@ -93,16 +93,8 @@ void Jitter(CsphSim *sim, double dx, int mode)
     x[S.eps] = mode == 2 ? 1.75 * Hash(Id(sim, i), 7) - 0.75
                          : 0.4 * Hash(Id(sim, i), 7) + (mode == 1 && Id(sim, i) % 61 == 0 ? 1.5 : 0.0);
   }
-  if (large) {
-    CsphDeriveCtx dctx;
-    CsphConstants k;
-    CsphSimDeriveCtx(sim, &dctx);
-    CsphParticlesGetConstants(&sim->P, &k);
-    CsphStepCheck(&sim->ti, &dctx, &sim->dom, s.n, s.x, &k, 0.0);
-    CsphParticlesRestoreConstants(&sim->P, &k);
-  }
-  RestoreState(sim, s);
-  if (large) REQUIRE(CsphSimRedistribute(sim) == 0);
+  if (large) Redistribute(sim, s);
+  else RestoreState(sim, s);
 }
 } // namespace
 
@@ -180,23 +172,14 @@ TEST_CASE("the halo sends a particle only as far as it and the receiving cell re
   // particle's h and the largest h of the receiving cell gives 1.9, 2.1, 2.2 (measured). The bound
   // 3 lies between.
   CsphSim *sim = MakeSim(
-    " -csph_materials gas -csph_progress 0 -csph_dx 0.01 -csph_nbodies 1 -csph_body0_rho 1"
-    " -csph_body0_p 1 -csph_geometry planar -csph_domain 0,0.4,0,0.4 -csph_bc_xlo periodic"
-    " -csph_bc_xhi periodic -csph_bc_ylo periodic -csph_bc_yhi periodic -csph_body0_box 0,0.4,0,0.4");
+    std::string(" -csph_materials gas -csph_progress 0 -csph_dx 0.01 -csph_nbodies 1 -csph_body0_rho 1"
+                " -csph_body0_p 1") +
+    kPeriodicBox);
   REQUIRE(sim);
-  {
-    State         s = GetState(sim);
-    const Slots   S(sim);
-    CsphDeriveCtx dctx;
-    CsphConstants k;
-    for (PetscInt i = 0; i < s.n; i++) s.x[i * S.bs + S.eps] = s.x[i * S.bs + S.x] > 0.3 ? 2.8 : 0.0;
-    CsphSimDeriveCtx(sim, &dctx);
-    CsphParticlesGetConstants(&sim->P, &k);
-    CsphStepCheck(&sim->ti, &dctx, &sim->dom, s.n, s.x, &k, 0.0);
-    CsphParticlesRestoreConstants(&sim->P, &k);
-    RestoreState(sim, s);
-    REQUIRE(CsphSimRedistribute(sim) == 0);
-  }
+  State       s = GetState(sim);
+  const Slots S(sim);
+  for (PetscInt i = 0; i < s.n; i++) s.x[i * S.bs + S.eps] = s.x[i * S.bs + S.x] > 0.3 ? 2.8 : 0.0;
+  Redistribute(sim, s);
   Rhs(sim);
   std::vector<char>                         used(sim->rhs.rec.nhalo + 1, 0);
   std::pair<std::vector<char> *, CsphSim *> ctx(&used, sim);

@@ -437,10 +437,8 @@ TEST_CASE("a near-vacuum particle at the h cap does not drive its neighbours", "
   for (const char *variant : kVariants)
     for (double alpha : {0.0, 1.0}) {
       // lattice h = 1.2 dx = 0.012; the cap 0.0125 holds only the vacuum particle
-      CsphSim *sim = MakeSim(std::string(kGas) + variant +
-                             " -csph_geometry planar -csph_dx 0.01 -csph_domain 0,0.4,0,0.4 -csph_bc_xlo periodic "
-                             "-csph_bc_xhi periodic -csph_bc_ylo periodic -csph_bc_yhi periodic -csph_nbodies 1 "
-                             "-csph_body0_box 0,0.4,0,0.4 -csph_body0_rho 1 -csph_body0_p 1 -csph_h_max 0.0125 "
+      CsphSim *sim = MakeSim(std::string(kGas) + variant + kPeriodicBox +
+                             " -csph_dx 0.01 -csph_nbodies 1 -csph_body0_rho 1 -csph_body0_p 1 -csph_h_max 0.0125 "
                              "-csph_h_max_weight held");
       REQUIRE(sim);
       State       s = GetState(sim);
