@@ -179,7 +179,7 @@ PetscErrorCode CsphSimRedistribute(CsphSim *sim)
     CsphDerive(&dctx, n, n, st, &k, &ti->view, ti->view.rec, &hmax, &bad);
     PetscCall(DMSwarmRestoreField(sim->P.sw, CsphFields[CSPH_FLD_STATE].name, NULL, NULL, (void **)&st));
     PetscCall(CsphParticlesRestoreConstants(&sim->P, &k));
-    PetscCall(CsphHaloBuild(&sim->part, &sim->dom, &sim->P, &ti->view.rec[0].h,
+    PetscCall(CsphHaloBuild(&sim->part, &sim->dom, &sim->P, n ? &ti->view.rec[0].h : NULL,
                             (PetscInt)(sizeof(CsphPart) / sizeof(PetscReal)), &sim->halo, &sim->rhs.k));
   }
   PetscCall(PetscLogEventEnd(ti->ev_decomp, 0, 0, 0, 0));
