@@ -57,10 +57,9 @@ static inline PetscReal CsphHaloAllow(const CsphPartition *p, PetscReal h)
 typedef struct {
   PetscSF      sf; /* roots: owned particles; leaves: halo slots */
   PetscInt     nown, nleaf;
-  PetscReal   *shift;            /* nleaf x DIM periodic shift added on arrival */
-  PetscInt    *scode;            /* per leaf: CsphImageCode of the shift */
-  PetscReal    kreach[CSPH_DIM]; /* distance covered by the halo along each coordinate */
-  PetscReal   *allow;            /* per owned particle: CsphHaloAllow of its h at the build */
+  PetscReal   *shift; /* nleaf x DIM periodic shift added on arrival */
+  PetscInt    *scode; /* per leaf: CsphImageCode of the shift */
+  PetscReal   *allow; /* per owned particle: CsphHaloAllow of its h at the build */
   PetscInt     cap_allow;
   MPI_Datatype state_type, grad_type[2]; /* the gradient records: of the gas quantities, of the stress */
   size_t       grad_bytes[2];

@@ -85,7 +85,6 @@ PetscErrorCode CsphHaloBuild(const CsphPartition *p, const CsphDomain *dom, Csph
     kmax[d] = 1;
     if (CsphDomainPeriodic(dom, d) && p->nc[d] == 1)
       kmax[d] = PetscMax(1, (PetscInt)PetscCeilReal(p->reach / p->csize[d]));
-    h->kreach[d] = kmax[d] * p->csize[d];
     nblock *= 2 * kmax[d] + 1;
   }
   PetscCall(PetscMalloc1(nblock, &mine));

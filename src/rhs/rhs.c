@@ -114,56 +114,40 @@ PetscErrorCode CsphFailureAgree(MPI_Comm comm, const CsphStateLayout *L, PetscIn
   PetscFunctionReturn(0);
 }
 
-/* Every pair of owned and halo particles within the support must have been in reach of the
-   halo when it was built: two particles approach by at most twice the largest displacement
-   since, so support h_max + 2 max|x - x0| must not pass the reach along any coordinate the
-   halo covers (other ranks' cells, or periodic images); and since the halo sends a particle only
-   as far as its own allowance and the receiving cell's (include/csph/halo.h), each particle must
-   stay within its own: support h/2 + |x - x0| <= allow. Also agrees on h_max (one reduction). */
+/* Every pair of owned and halo particles within the support must have been in reach of the halo
+   when it was built. The halo sends a particle only as far as its own allowance and the receiving
+   cell's (include/csph/halo.h), so each particle must stay within its own: support h/2 + |x - x0|
+   <= allow, the one that overruns it most names a failure. That also bounds every pair by the
+   coarse cells' width (2 allow(h_max) at the build), so no second check is needed. Only where
+   there is a halo (other ranks, periodic sides). Also agrees on h_max (one reduction). */
 static PetscErrorCode HaloReach(CsphRHS *r, PetscInt n, const PetscReal *X, PetscReal hmax, PetscBool *ok,
                                 PetscInt *worst)
 {
   const CsphStateLayout *L    = r->L;
   const PetscReal        sup  = r->ph->kernel.support;
-  PetscReal              v[4] = {hmax, 0.0, 0.0, -PETSC_MAX_REAL}, cover = PETSC_MAX_REAL, need = -1.0, over = -1.0;
+  PetscReal              v[2] = {hmax, -PETSC_MAX_REAL};
   PetscMPIInt            size;
-  PetscBool              halo  = PETSC_FALSE;
-  PetscInt               wover = -1;
+  PetscBool              halo = PETSC_FALSE;
 
   PetscFunctionBegin;
   *worst = -1;
   PetscCallMPI(MPI_Comm_size(r->comm, &size));
-  for (int d = 0; d < CSPH_DIM; d++)
-    if (size > 1 || CsphDomainPeriodic(r->dom, d)) {
-      cover = PetscMin(cover, r->halo->kreach[d]);
-      halo  = PETSC_TRUE;
-    }
-  for (PetscInt i = 0; i < n; i++) { /* the reach each particle needs: the one that needs most names a failure */
-    PetscReal dx[CSPH_DIM] = {0}, ni;
+  for (int d = 0; d < CSPH_DIM; d++) halo = (PetscBool)(halo || size > 1 || CsphDomainPeriodic(r->dom, d));
+  for (PetscInt i = 0; i < n && halo; i++) {
+    PetscReal dx[CSPH_DIM] = {0};
     if (r->x0)
       for (int d = 0; d < CSPH_DIM; d++) dx[d] = X[i * L->bs + L->x + d] - r->x0[i * L->bs + L->x + d];
-    const PetscReal dd = PetscSqrtReal(CsphDot(dx, dx));
-    v[1]               = PetscMax(v[1], dd);
-    ni                 = sup * r->rec.p[i].h + 2.0 * dd;
-    if (ni > need) {
-      need   = ni;
+    const PetscReal q = (0.5 * sup * r->rec.p[i].h + PetscSqrtReal(CsphDot(dx, dx))) / r->halo->allow[i] - 1.0;
+    if (q > v[1]) {
+      v[1]   = q;
       *worst = i;
     }
-    if (halo) { /* its own allowance, relative to it */
-      const PetscReal q = (0.5 * sup * r->rec.p[i].h + dd) / r->halo->allow[i] - 1.0;
-      if (q > over) {
-        over  = q;
-        wover = i;
-      }
-    }
   }
-  v[2] = need;
-  v[3] = over;
-  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, v, 4, MPIU_REAL, MPIU_MAX, r->comm));
-  if (need < v[2]) *worst = -1;
+  const PetscReal mine = v[1];
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, v, 2, MPIU_REAL, MPIU_MAX, r->comm));
+  if (mine < v[1]) *worst = -1;
   r->hmax = v[0];
-  *ok     = (PetscBool)(sup * v[0] + 2.0 * v[1] <= cover && v[3] <= 0.0);
-  if (v[3] > 0.0) *worst = over == v[3] ? wover : -1; /* the particle that outgrew its allowance most */
+  *ok     = (PetscBool)(v[1] <= 0.0);
   PetscFunctionReturn(0);
 }
 
