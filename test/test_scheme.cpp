@@ -208,6 +208,33 @@ TEST_CASE("conservative schemes conserve total momentum and energy to round-off 
   }
 }
 
+TEST_CASE("a wall r = R conserves total energy per RHS: its mirror pairs share one weight", "[conservation][wall]")
+{
+  // docs/method-notes.md 4: a's pair with the image b' of b and b's pair with a's image are mirror
+  // images (the same P*, U*); the scheme's own weights differ by O(r_a - r_b) across r = R, their mean
+  // in the energy and axial terms cancels the two. The box touches the wall r = 2.2. The axial force
+  // keeps the background pressure at the own weights (a state at rest stays so), so z-momentum is
+  // exact with -csph_axis_background 0 only; -csph_axis_energy blend keeps the own weights (the leak).
+  double rel[3];
+  for (const char *variant : kVariants)
+    for (const char *scheme : {"harmonic", "arithmetic", "geometric"})
+      for (const char *mode : {"", " -csph_axis_background 0", " -csph_axis_energy blend"}) {
+        CsphSim *sim = MakeSim(Blob("axisymmetric", scheme) + variant + mode +
+                               " -csph_domain 0,2.2,-1,1 -csph_bc_xhi wall -csph_bc_ylo none -csph_bc_yhi none");
+        REQUIRE(sim);
+        Perturb(sim);
+        Imbalance(sim, rel);
+        INFO(scheme << variant << mode << ": z-momentum " << rel[1] << ", energy " << rel[2]);
+        if (std::string(mode).find("blend") != std::string::npos) {
+          CHECK(rel[2] > 1e-8); // measured 2.9e-6 ... 2.2e-5: the test sees the leak
+        } else {
+          CHECK(rel[2] < 1e-13); // round-off of ~10^4 pair terms, as above
+          if (*mode) CHECK(rel[1] < 1e-13);
+        }
+        CsphSimDestroy(&sim);
+      }
+}
+
 TEST_CASE("parshikov2000 does not conserve: its imbalance is reported", "[conservation]")
 {
   double   rel[3];

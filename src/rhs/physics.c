@@ -97,14 +97,15 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
     PetscCall(CsphOptionsChoice("-csph_axis_energy",
                                 "Energy and axial-momentum terms of the pairs near the axis: blend (the talk's switch "
                                 "to parshikov2000) or exchange (the scheme's own symmetric factor: total energy and "
-                                "z-momentum conserved)",
+                                "z-momentum conserved; across a wall r = R the mean weight of the mirror pairs)",
                                 CsphAxisEnergyNames, &ae, NULL));
     ph->axis_energy = (CsphAxisEnergy)ae;
   }
   PetscCall(
     CsphOptionsReal("-csph_axis_background",
                     "With -csph_axis_energy exchange: the share of the pressure whose axial force near the "
-                    "axis takes the near-axis scheme's factor (exactly at rest on any lattice; the rest takes "
+                    "axis (and across a wall r = R) takes the near-axis scheme's factor (exactly at rest on any "
+                    "lattice; the rest takes "
                     "the symmetric one, which conserves z-momentum); negative: the lowest pressure of the state, "
                     "at least 0 (0: z-momentum conserved exactly)",
                     -1.0, &ph->axis_background, CSPH_RANGE(-1.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));

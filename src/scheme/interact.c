@@ -21,6 +21,7 @@ typedef struct {
   CsphLimiterKind       limkind;
   PetscBool             shock;    /* two-shock impedance (CsphShockImpedance) */
   const CsphMaterials  *mats;     /* per material: shock slope, lowest pressure; pair table */
+  const CsphPart       *rec;      /* the records in their unsorted order (a mirror ghost's source) */
   const PetscInt       *msrc;     /* mirror ghost -> its source (indices >= nreal) */
   const PetscInt       *mbc;      /* mirror ghost -> the boundary it mirrors */
   PetscInt              nreal;    /* owned + halo records; mirror ghosts follow */
@@ -68,13 +69,42 @@ static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal
    and the pair's energy and z-momentum exchanges cancel in the totals (docs/method-notes.md 4);
    the radial force keeps the blend that balances the hoop term next to the axis, and the work
    the forces do differently goes into e. Away from the zone (beta_a = beta_b = 0) they coincide. */
+/* A mirror ghost g across a wall r = R (axisymmetric: its radius differs from its source's) pairs
+   with a as g's source b pairs with a's image a'; the two pairs are mirror images with the same P*
+   and U*, and m_a e_a(a, g) = m_b e_b(b, a') cancels them in the totals, which the scheme's own
+   factors do not (r = R is no symmetry of the r-z equations: the wall leaked energy). Their mean,
+   per unit V_g (docs/method-notes.md 4): [K(r_a, r_g) + (r_b r_a')/(r_g r_a) K(r_b, r_a')]/2, with
+   r_b = 2R - r_g, r_a' = 2R - r_a. Returns 0 if g is no such ghost (planar, 3-D, the axis's |r|). */
+static inline PetscReal WallMeanK(const ForceCtx *ctx, const CsphPart *a, const CsphPart *g)
+{
+  PetscInt i = g->src;
+  if (i < ctx->nreal) return 0.0;
+  while (i >= ctx->nreal) i = ctx->msrc[i];
+  const PetscReal rb = ctx->rec[i].r;
+  if (rb == g->r) return 0.0;
+  const PetscReal ra1 = rb + g->r - a->r;
+  return 0.5 * (ctx->K(a->r, g->r) + (rb * ra1) / (g->r * a->r) * ctx->K(rb, ra1));
+}
+
 static inline void PairFactors(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscReal gw, PetscReal *ca,
                                PetscReal *cb, PetscReal *ea, PetscReal *eb)
 {
   const PetscReal Ka = (1.0 - a->beta) * ctx->K(a->r, b->r) + a->beta * 2.0 / b->r;
   const PetscReal Kb = (1.0 - b->beta) * ctx->K(b->r, a->r) + b->beta * 2.0 / a->r;
-  *ca                = b->V * Ka * gw;
-  *cb                = a->V * Kb * gw;
+  PetscReal       Kw;
+  *ca = b->V * Ka * gw;
+  *cb = a->V * Kb * gw;
+  /* across a wall r = R the energy and axial terms take the mean of the mirror pairs' weights; the
+     radial force and the strain keep their own, which balance a state at rest at the wall (the ghost
+     lattice continuing the torus lattice), and AxialBackground keeps the axial balance at rest */
+  if (ctx->exchange && a->beta == 0 && b->beta == 0 &&
+      ((Kw = WallMeanK(ctx, a, b)) > 0 || (Kw = WallMeanK(ctx, b, a)) > 0)) {
+    *ea = b->V * Kw * gw;
+    *eb = a->V * Kw * gw;
+    if (b->src >= ctx->nreal) *eb = *cb; /* the ghost's side is discarded; a's alone matters */
+    else *ea = *ca;
+    return;
+  }
   if (ctx->exchange && (a->beta > 0 || b->beta > 0)) {
     /* symmetric in a, b; inside the zone the arithmetic-radius factor 4/(r_a + r_b), the harmonic
        mean of the near-axis scheme's two factors 2/r_b and 2/r_a: per unit mass V_b K stays within
@@ -491,6 +521,7 @@ PetscErrorCode CsphRHSPairs(CsphRHS *r)
   ctx.rs       = ph->riemann.acoustic ? NULL : ph->riemann.solve;
   ctx.shock    = ph->riemann.shock;
   ctx.mats     = &ph->mats;
+  ctx.rec      = r->rec.p;
   ctx.msrc     = r->rec.msrc;
   ctx.mbc      = r->rec.mbc;
   ctx.nreal    = r->rec.nown + r->rec.nhalo;
