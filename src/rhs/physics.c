@@ -105,9 +105,8 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
     CsphOptionsReal("-csph_axis_background",
                     "With -csph_axis_energy exchange: the share of the pressure whose axial force near the "
                     "axis (and across a wall r = R) takes the near-axis scheme's factor (exactly at rest on any "
-                    "lattice; the rest takes "
-                    "the symmetric one, which conserves z-momentum); negative: the lowest pressure of the state, "
-                    "at least 0 (0: z-momentum conserved exactly)",
+                    "lattice; the rest takes the symmetric one, which conserves z-momentum); negative: the lowest "
+                    "pressure of the state, at least 0 (0: z-momentum conserved exactly)",
                     -1.0, &ph->axis_background, CSPH_RANGE(-1.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));
   PetscOptionsEnd();
   PetscCall(CsphMaterialsSetFromOptions(comm, ph->shock_s, &ph->mats));

@@ -62,13 +62,6 @@ static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal
   return self ? CsphKernelGradSelfImage(ctx->kt, ctx->sigma, d, hab) : CsphKernelGrad(ctx->kt, ctx->sigma, d, hab);
 }
 
-/* K_a mixes the scheme's pair factor and the near-axis scheme with weight beta_a: c_a, c_b of the
-   strain and radial momentum terms. The energy and the axial (z) momentum terms use e_a, e_b: the
-   same (-csph_axis_energy blend, the talk's switch), or the scheme's own symmetric factor
-   K(r_a, r_b) for every pair touching the zone (exchange), so that m_a e_a/rho_a = m_b e_b/rho_b
-   and the pair's energy and z-momentum exchanges cancel in the totals (docs/method-notes.md 4);
-   the radial force keeps the blend that balances the hoop term next to the axis, and the work
-   the forces do differently goes into e. Away from the zone (beta_a = beta_b = 0) they coincide. */
 /* A mirror ghost g across a wall r = R (axisymmetric: its radius differs from its source's) pairs
    with a as g's source b pairs with a's image a'; the two pairs are mirror images with the same P*
    and U*, and m_a e_a(a, g) = m_b e_b(b, a') cancels them in the totals, which the scheme's own
@@ -86,6 +79,14 @@ static inline PetscReal WallMeanK(const ForceCtx *ctx, const CsphPart *a, const 
   return 0.5 * (ctx->K(a->r, g->r) + (rb * ra1) / (g->r * a->r) * ctx->K(rb, ra1));
 }
 
+/* K_a mixes the scheme's pair factor and the near-axis scheme with weight beta_a: c_a, c_b of the
+   strain and radial momentum terms. The energy and the axial (z) momentum terms use e_a, e_b: the
+   same (-csph_axis_energy blend, the talk's switch), or the scheme's own symmetric factor
+   K(r_a, r_b) for every pair touching the zone (exchange), so that m_a e_a/rho_a = m_b e_b/rho_b
+   and the pair's energy and z-momentum exchanges cancel in the totals (docs/method-notes.md 4);
+   the radial force keeps the blend that balances the hoop term next to the axis, and the work
+   the forces do differently goes into e. Away from the zone (beta_a = beta_b = 0) and a wall r = R
+   they coincide. */
 static inline void PairFactors(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscReal gw, PetscReal *ca,
                                PetscReal *cb, PetscReal *ea, PetscReal *eb)
 {
@@ -99,10 +100,9 @@ static inline void PairFactors(const ForceCtx *ctx, const CsphPart *a, const Csp
      lattice continuing the torus lattice), and AxialBackground keeps the axial balance at rest */
   if (ctx->exchange && a->beta == 0 && b->beta == 0 &&
       ((Kw = WallMeanK(ctx, a, b)) > 0 || (Kw = WallMeanK(ctx, b, a)) > 0)) {
-    *ea = b->V * Kw * gw;
-    *eb = a->V * Kw * gw;
-    if (b->src >= ctx->nreal) *eb = *cb; /* the ghost's side is discarded; a's alone matters */
-    else *ea = *ca;
+    const PetscBool ghostb = (PetscBool)(b->src >= ctx->nreal); /* the ghost's own side is discarded */
+    *ea                    = ghostb ? b->V * Kw * gw : *ca;
+    *eb                    = ghostb ? *cb : a->V * Kw * gw;
     return;
   }
   if (ctx->exchange && (a->beta > 0 || b->beta > 0)) {
