@@ -36,8 +36,14 @@ while p.poll() is None and time.time() < deadline:
         break
 if p.poll() is not None:
     sys.exit("the run ended before it could be killed during a checkpoint")
+# the whole job, as a batch system kills it: Open MPI puts each rank in a process group of its own, so
+# killing mpiexec's group alone left the ranks running on (into the output the restart then writes:
+# a flaky "cannot rename snap_*.h5.tmp"); every process of the job's session is killed and waited for
 os.killpg(p.pid, signal.SIGKILL)
 p.wait()
+deadline = time.time() + 30
+while subprocess.run(["pkill", "-KILL", "-s", str(p.pid)]).returncode == 0 and time.time() < deadline:
+    time.sleep(0.05)
 with h5py.File(ck) as f:
     t_ck, step_ck = float(f.attrs["time"]), int(f.attrs["step"])
 print(f"killed {'while writing a checkpoint' if during else 'between checkpoints'}; last checkpoint at t = {t_ck}, step {step_ck}")
