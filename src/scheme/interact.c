@@ -62,6 +62,15 @@ static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal
   return self ? CsphKernelGradSelfImage(ctx->kt, ctx->sigma, d, hab) : CsphKernelGrad(ctx->kt, ctx->sigma, d, hab);
 }
 
+/* The owned or halo record a record stands for: itself, or the source of a mirror ghost (of a
+   mirror, at corners) */
+static inline PetscInt SourceIndex(const ForceCtx *ctx, const CsphPart *p)
+{
+  PetscInt i = p->src;
+  while (i >= ctx->nreal) i = ctx->msrc[i];
+  return i;
+}
+
 /* A mirror ghost g across a wall r = R (axisymmetric: its radius differs from its source's) pairs
    with a as g's source b pairs with a's image a'; the two pairs are mirror images with the same P*
    and U*, and m_a e_a(a, g) = m_b e_b(b, a') cancels them in the totals, which the scheme's own
@@ -70,10 +79,8 @@ static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal
    r_b = 2R - r_g, r_a' = 2R - r_a. Returns 0 if g is no such ghost (planar, 3-D, the axis's |r|). */
 static inline PetscReal WallMeanK(const ForceCtx *ctx, const CsphPart *a, const CsphPart *g)
 {
-  PetscInt i = g->src;
-  if (i < ctx->nreal) return 0.0;
-  while (i >= ctx->nreal) i = ctx->msrc[i];
-  const PetscReal rb = ctx->rec[i].r;
+  if (g->src < ctx->nreal) return 0.0;
+  const PetscReal rb = ctx->rec[SourceIndex(ctx, g)].r;
   if (rb == g->r) return 0.0;
   const PetscReal ra1 = rb + g->r - a->r;
   return 0.5 * (ctx->K(a->r, g->r) + (rb * ra1) / (g->r * a->r) * ctx->K(rb, ra1));
@@ -157,9 +164,7 @@ static inline void Solve(const ForceCtx *ctx, const CsphPart *a, const CsphPart 
    untouched. These are the weights c'_a, c'_b. */
 static inline PetscReal RefRatio(const ForceCtx *ctx, const CsphPart *p)
 {
-  PetscInt i = p->src;
-  while (i >= ctx->nreal) i = ctx->msrc[i]; /* a mirror ghost (of a mirror, at corners) */
-  return ctx->rho0[i] / p->rho;
+  return ctx->rho0[SourceIndex(ctx, p)] / p->rho;
 }
 static inline void SplitWeights(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscReal ca, PetscReal cb,
                                 PetscReal *wa, PetscReal *wb)
