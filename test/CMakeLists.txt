@@ -124,6 +124,13 @@ foreach(case noh_planar noh_cylindrical)
            ${CMAKE_BINARY_DIR}/test-output/plateau_${case}_fine 0.02 -csph_dx 0.0025)
 endforeach()
 
+# the strained lattice's shear mode behind Sod's shock (docs/method-notes.md 7d): planar Sod at dx
+# 0.0025, free slip and -csph_gas_shear 2. Measured u_y std 8.5e-3 and 3.7e-11 at t = 0.2, L1(rho)
+# 2.46e-3 and 2.30e-3: the bounds 1e-4 (the instability is there without it), 1e-8 (the shear
+# contact holds it 5 decades lower) and 2.5e-3
+add_test(NAME sod_shear COMMAND ${PY} ${SRC}/test/check_shear.py $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts
+         ${CMAKE_BINARY_DIR}/test-output/sod_shear 2 1e-4 1e-8 2.5e-3)
+
 # elastic waves (issue 12): a standing longitudinal and a shear mode in a periodic solid oscillate
 # at c_l and c_s within 1 % (the issue's bound; measured +0.01 % and -0.02 % at 100 particles per
 # wavelength, MUSCL + correction)

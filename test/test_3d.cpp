@@ -187,11 +187,13 @@ TEST_CASE("3-D: total momentum and energy conserved to round-off per RHS, gas an
           "[conservation]")
 {
   for (const char *variant : kVariants)
-    for (const char *strength : {"none", "elastic_plastic"}) {
-      const bool solid = std::string(strength) != "none";
-      // a ball and a block with random velocities, densities, energies (and stresses) in free space
+    for (const char *strength : {"none", "gas_shear", "elastic_plastic"}) {
+      const bool solid = std::string(strength) == "elastic_plastic";
+      // a ball and a block with random velocities, densities, energies (and stresses) in free space;
+      // gas_shear: a gas with the fluid pairs' shear contact (-csph_gas_shear)
       CsphSim *sim = MakeSim(
         (solid ? Solid(strength) : std::string(kGas)) + variant + " -csph_energy total" +
+        (std::string(strength) == "gas_shear" ? " -csph_gas_shear 2" : "") +
         " -csph_dx 0.05 -csph_nbodies 2 -csph_body0_shape disk -csph_body0_centre 0,0,0"
         " -csph_body0_radius 0.3 -csph_body0_rho 1 -csph_body0_e 0.01 -csph_body1_box 0.35,0.6,-0.2,0.2,-0.2,0.2"
         " -csph_body1_rho 1.1 -csph_body1_e 0.02 -csph_body1_velocity -0.05,0.02,0.01");

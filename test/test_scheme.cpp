@@ -208,6 +208,40 @@ TEST_CASE("conservative schemes conserve total momentum and energy to round-off 
   }
 }
 
+TEST_CASE("a fluid pair's shear contact (-csph_gas_shear) is conservative and dissipates shear",
+          "[conservation][shear]")
+{
+  // docs/method-notes.md 7d: the tangential contact problem of a solid without its tractions, with
+  // shear impedances a fraction of the acoustic ones. It adds a pair force along the tangent and its
+  // work: momentum and energy stay exact, and the kinetic energy it takes becomes heat.
+  for (const char *variant : kVariants)
+    for (const char *geom : {"planar", "axisymmetric"}) {
+      double   rel[3], ke[2];
+      CsphSim *sims[2];
+      for (int s = 0; s < 2; s++) {
+        sims[s] = MakeSim(Blob(geom, "harmonic") + variant + (s ? " -csph_gas_shear 2" : ""));
+        REQUIRE(sims[s]);
+        std::vector<double> x;
+        const auto          f = PerturbedRhs(sims[s], x);
+        const Slots         S(sims[s]);
+        ke[s] = 0;
+        for (PetscInt i = 0; i < (PetscInt)(x.size() / S.bs); i++)
+          ke[s] += Mass(sims[s], i) *
+                   (x[i * S.bs + S.ux] * f[i * S.bs + S.ux] + x[i * S.bs + S.uy] * f[i * S.bs + S.uy]);
+      }
+      Imbalance(sims[1], rel);
+      INFO(geom << variant << ": z-momentum " << rel[1] << ", energy " << rel[2] << ", kinetic-energy rate " << ke[0]
+                << " -> " << ke[1]);
+      CHECK(rel[1] < 1e-13); // round-off of ~10^4 pair terms, as for the other conservative terms
+      CHECK(rel[2] < 1e-13);
+      if (!std::string(geom).compare("planar")) CHECK(rel[0] < 1e-13);
+      // the random velocities of Perturb shear every pair: the shear contact takes kinetic energy,
+      // 2 Z |dv|^2 per pair, not a round-off difference
+      if (!std::string(geom).compare("planar")) CHECK(ke[1] < ke[0] - 1e-3 * std::fabs(ke[0]));
+      for (CsphSim *&sim : sims) CsphSimDestroy(&sim);
+    }
+}
+
 TEST_CASE("a wall r = R conserves total energy per RHS: its mirror pairs share one weight", "[conservation][wall]")
 {
   // docs/method-notes.md 4: a's pair with the image b' of b and b's pair with a's image are mirror

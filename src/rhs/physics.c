@@ -91,6 +91,10 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
       "contact states, plus U* - mean exchanged neutrally in the reference volumes: the density jump of a shock)",
       CsphStrainNames, &strain, NULL));
     ph->strain = (CsphStrainForm)strain;
+    PetscCall(CsphOptionsReal("-csph_gas_shear",
+                              "Shear impedance of a fluid pair's tangential contact problem, as a fraction of its "
+                              "acoustic impedance (0: free slip)",
+                              0.0, &ph->gas_shear, CSPH_RANGE(0.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));
   }
   {
     PetscInt ae = CSPH_AXIS_ENERGY_EXCHANGE;

@@ -26,6 +26,7 @@ typedef struct {
   const PetscInt       *mbc;      /* mirror ghost -> the boundary it mirrors */
   PetscInt              nreal;    /* owned + halo records; mirror ghosts follow */
   PetscBool             split;    /* -csph_strain split */
+  PetscReal             gshear;   /* -csph_gas_shear */
   PetscBool             exchange; /* -csph_axis_energy exchange: the scheme's own factor in the zone's energy terms */
   PetscReal             pbg;      /* ... and the background pressure of the zone's axial force */
   const PetscReal      *rho0;     /* reference densities of the owned + halo records */
@@ -179,6 +180,29 @@ static inline void SplitWeights(const ForceCtx *ctx, const CsphPart *a, const Cs
   *wb               = cb * 0.5 * (1.0 + 1.0 / r);
 }
 
+/* The shear contact problem along nh: tangential velocities vl, vr and tractions tl, tr with the
+   shear impedances Zl, Zr, the acoustic solution of the same form as the normal one
+   (rho du_t/dt = d sigma_nt/dn, d sigma_nt/dt = G du_t/dn): traction ts and velocity vs at the
+   contact. Against a fluid (Z = 0) the traction is the fluid's, zero: free slip. */
+static inline void ShearContact(PetscReal Zl, PetscReal Zr, const PetscReal vl[CSPH_DIM], const PetscReal vr[CSPH_DIM],
+                                const PetscReal tl[CSPH_DIM], const PetscReal tr[CSPH_DIM], PetscReal ts[CSPH_DIM],
+                                PetscReal vs[CSPH_DIM])
+{
+  const PetscReal z = Zl + Zr;
+  for (int k = 0; k < CSPH_DIM; k++) {
+    ts[k] = z > 0 ? (Zl * tr[k] + Zr * tl[k] + Zl * Zr * (vr[k] - vl[k])) / z : 0.0;
+    vs[k] = z > 0 ? (Zl * vl[k] + Zr * vr[k] + tr[k] - tl[k]) / z : 0.5 * (vl[k] + vr[k]);
+  }
+}
+/* -csph_gas_shear: the shear impedances of a pair of fluids, a fraction of their acoustic ones
+   (docs/method-notes.md 7d: the tangential contact problem damps the strained lattice's shear
+   mode, which the normal one cannot see); 0 gives the inviscid free slip */
+static inline void FluidShear(const ForceCtx *ctx, const CsphContactState *l, const CsphContactState *r, PetscReal *Zl,
+                              PetscReal *Zr)
+{
+  *Zl = ctx->gshear * l->Z;
+  *Zr = ctx->gshear * r->Z;
+}
 /* First order (eqs. 12-14): particle values are the contact states. */
 static inline void PairFirstOrder(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab,
                                   void *vctx)
@@ -214,6 +238,22 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, const PetscReal dx[CSP
   fa->dE += ea / a->rho * Ps * Us;
   for (int k = 0; k < CSPH_DIM; k++) fb->du[k] += (k ? zb + AxialBackground(ctx, cb, eb, b->rho) : tb) * e[k];
   fb->dE -= eb / b->rho * Ps * Us;
+  if (ctx->gshear > 0) { /* the tangential contact problem, as in PairGeneral */
+    PetscReal vl[CSPH_DIM], vr[CSPH_DIM], zero[CSPH_DIM] = {0}, ts[CSPH_DIM], vs[CSPH_DIM], Zsl, Zsr;
+    for (int k = 0; k < CSPH_DIM; k++) {
+      vl[k] = a->u[k] + l.U * e[k];
+      vr[k] = b->u[k] + r.U * e[k];
+    }
+    FluidShear(ctx, &l, &r, &Zsl, &Zsr);
+    ShearContact(Zsl, Zsr, vl, vr, zero, zero, ts, vs);
+    const PetscReal w = CsphDot(ts, vs);
+    for (int k = 0; k < CSPH_DIM; k++) {
+      fa->du[k] -= (k ? ea / a->rho : ca / a->rho) * ts[k];
+      fb->du[k] += (k ? eb / b->rho : cb / b->rho) * ts[k];
+    }
+    fa->dE -= ea / a->rho * w;
+    fb->dE += eb / b->rho * w;
+  }
 }
 
 /* Contact solution of the states ql, qr (rho, P, U) projected on n. */
@@ -297,20 +337,6 @@ static inline void Traction(const PetscReal S[CSPH_NSYM], const PetscReal nh[CSP
   *snn = CsphDot(t, nh);
   for (int k = 0; k < CSPH_DIM; k++) t[k] -= *snn * nh[k];
 }
-/* The shear contact problem along nh: tangential velocities vl, vr and tractions tl, tr with the
-   shear impedances Zl, Zr, the acoustic solution of the same form as the normal one
-   (rho du_t/dt = d sigma_nt/dn, d sigma_nt/dt = G du_t/dn): traction ts and velocity vs at the
-   contact. Against a fluid (Z = 0) the traction is the fluid's, zero: free slip. */
-static inline void ShearContact(PetscReal Zl, PetscReal Zr, const PetscReal vl[CSPH_DIM], const PetscReal vr[CSPH_DIM],
-                                const PetscReal tl[CSPH_DIM], const PetscReal tr[CSPH_DIM], PetscReal ts[CSPH_DIM],
-                                PetscReal vs[CSPH_DIM])
-{
-  const PetscReal z = Zl + Zr;
-  for (int k = 0; k < CSPH_DIM; k++) {
-    ts[k] = z > 0 ? (Zl * tr[k] + Zr * tl[k] + Zl * Zr * (vr[k] - vl[k])) / z : 0.0;
-    vs[k] = z > 0 ? (Zl * vl[k] + Zr * vr[k] + tr[k] - tl[k]) / z : 0.5 * (vl[k] + vr[k]);
-  }
-}
 /* velocity gradient of a particle: G_ij += -c (U*_i - U_i) m_j (the strain's divergence, eq. 12/15,
    is its trace) */
 static inline void GradAdd(CsphSolidAcc *g, PetscReal c, const PetscReal us[CSPH_DIM], const PetscReal u[CSPH_DIM],
@@ -390,11 +416,15 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
     for (int k = 0; k < CSPH_DIM; k++) n[k] = -m[k];
   }
   /* solids: the normal stress joins the pressure of each side (reconstructed above with MUSCL) */
-  PetscReal nn = 1.0, nh[CSPH_DIM] = {0}, tl[CSPH_DIM], tr[CSPH_DIM], ts[CSPH_DIM], vs[CSPH_DIM], us[CSPH_DIM];
-  if (solid) {
-    PetscReal snl, snr;
+  PetscReal nn = 1.0, nh[CSPH_DIM] = {0}, tl[CSPH_DIM] = {0}, tr[CSPH_DIM] = {0}, ts[CSPH_DIM], vs[CSPH_DIM],
+            us[CSPH_DIM];
+  const PetscBool tangential = (PetscBool)(solid || ctx->gshear > 0);
+  if (tangential) {
     nn = PetscSqrtReal(CsphDot(n, n));
     for (int k = 0; k < CSPH_DIM; k++) nh[k] = n[k] / nn;
+  }
+  if (solid) {
+    PetscReal snl, snr;
     Traction(Sl, nh, tl, &snl);
     Traction(Sr, nh, tr, &snr);
     ql[CSPH_Q_P] -= snl;
@@ -410,16 +440,19 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
   if (release) Ps = PetscMax(Ps, 0.0);
   PairFactors(ctx, a, b, gw, &ca, &cb, &ea, &eb);
   /* momentum and energy (eqs. 16-17): exact pair exchange of P~* along n and P~* U~*; a solid's
-     traction adds its tangential part -|n| ts and that part's work */
-  if (solid) {
-    PetscReal       vl[CSPH_DIM], vr[CSPH_DIM];
+     traction, or a fluid pair's shear contact (-csph_gas_shear), adds its tangential part -|n| ts
+     and that part's work */
+  if (tangential) {
+    PetscReal       vl[CSPH_DIM], vr[CSPH_DIM], Zsl = 0.0, Zsr = 0.0;
     const PetscReal ul = CsphDot(&ql[CSPH_Q_U], nh), ur = CsphDot(&qr[CSPH_Q_U], nh);
     for (int k = 0; k < CSPH_DIM; k++) {
       vl[k] = ql[CSPH_Q_U + k] - ul * nh[k];
       vr[k] = qr[CSPH_Q_U + k] - ur * nh[k];
     }
-    if (release && Ps <= 0) ShearContact(0.0, 0.0, vl, vr, tl, tr, ts, vs);
-    else ShearContact(ctx->ss[i].Zs, ctx->ss[j].Zs, vl, vr, tl, tr, ts, vs);
+    if (release && Ps <= 0) { /* separating faces: no shear */
+    } else if (solid && ctx->ss[i].Zs + ctx->ss[j].Zs > 0) Zsl = ctx->ss[i].Zs, Zsr = ctx->ss[j].Zs;
+    else FluidShear(ctx, &l, &r, &Zsl, &Zsr);
+    ShearContact(Zsl, Zsr, vl, vr, tl, tr, ts, vs);
     const PetscReal Pw = Ps * Us - nn * CsphDot(ts, vs), ta = ca / a->rho, tb = cb / b->rho, za = ea / a->rho,
                     zb = eb / b->rho;
     for (int k = 0; k < CSPH_DIM; k++) {
@@ -531,6 +564,7 @@ PetscErrorCode CsphRHSPairs(CsphRHS *r)
   ctx.mbc      = r->rec.mbc;
   ctx.nreal    = r->rec.nown + r->rec.nhalo;
   ctx.split    = (PetscBool)(ph->strain == CSPH_STRAIN_SPLIT);
+  ctx.gshear   = ph->gas_shear;
   ctx.exchange = (PetscBool)(ph->scheme.conservative && ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE);
   ctx.pbg      = r->pbg;
   ctx.rho0     = r->k.rho0;

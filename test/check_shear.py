@@ -1,0 +1,43 @@
+#!/usr/bin/python3
+"""The strained lattice's shear mode behind a Sod shock (docs/method-notes.md 7d): planar Sod at
+dx = 0.0025 to t = 0.2 on 2 ranks, without and with -csph_gas_shear (the fluid pairs' tangential
+contact problem). Prints, for each, the standard deviation of the transverse velocity u_y (zero by
+symmetry) over the shocked light gas between contact + 0.01 and shock - 0.01 and L1(rho) against
+the exact solution; exits 1 unless the shear contact keeps u_y below UY_MAX while the free-slip
+run's u_y exceeds UY_MIN (so the test sees the instability it cures) and L1(rho) with it stays
+below L1_MAX.
+Usage: check_shear.py CSPH_EXE CASE OUTDIR SHEAR UY_MIN UY_MAX L1_MAX"""
+import glob
+import os
+import re
+import subprocess
+import sys
+
+import h5py
+
+if len(sys.argv) < 8:
+    sys.exit(__doc__)
+exe, case, out, shear = sys.argv[1:5]
+uy_min, uy_max, l1_max = (float(v) for v in sys.argv[5:8])
+env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+here = os.path.dirname(os.path.abspath(__file__))
+res = {}
+for k in ["0", shear]:
+    o = os.path.join(out, f"shear_{k}")
+    r = subprocess.run(["mpiexec", "-n", "2", exe, "-options_file", case, "-csph_output", o, "-csph_progress", "0",
+                        "-csph_snapshots", "1", "-csph_dx", "0.0025", "-csph_gas_shear", k], env=env, capture_output=True,
+                       text=True)
+    if r.returncode:
+        sys.exit(f"run failed: {r.stderr[-600:]}")
+    with h5py.File(sorted(glob.glob(os.path.join(o, "snap_*.h5")))[-1]) as f:
+        t, x, uy = float(f.attrs["time"]), f["position"][:, 0], f["velocity"][:, 1]
+    # Sod's exact contact and shock speeds (gamma = 1.4, the case's states)
+    sel = (x > 0.5 + 0.92745 * t + 0.01) & (x < 0.5 + 1.75216 * t - 0.01)
+    e = subprocess.run([sys.executable, os.path.join(here, "..", "scripts", "csph_error"), o], capture_output=True,
+                       text=True).stdout
+    m = re.search(r"L1\(rho\)=([0-9.e+-]+)", e)
+    res[k] = (uy[sel].std(), float(m.group(1)) if m else float("nan"))
+    print(f"-csph_gas_shear {k}: u_y std {res[k][0]:.3e} over {sel.sum()} particles, L1(rho) {res[k][1]:.3e}")
+ok = res["0"][0] > uy_min and res[shear][0] < uy_max and res[shear][1] < l1_max
+print(f"bounds: free slip u_y > {uy_min:g}, shear u_y < {uy_max:g}, L1(rho) < {l1_max:g}: {'ok' if ok else 'FAILED'}")
+sys.exit(0 if ok else 1)
