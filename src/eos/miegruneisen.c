@@ -96,6 +96,6 @@ static PetscErrorCode SetFromOptions(PetscOptionItems *PetscOptionsObject, CsphM
 
 PetscErrorCode CsphEOSCreate_MieGruneisen(CsphMaterial *m)
 {
-  static const CsphEOSOps ops = {SetFromOptions, Eval, Energy, Pmin, ShockSlope, CsphEOSDestroyData};
+  static const CsphEOSOps ops = {SetFromOptions, Eval, Energy, Pmin, ShockSlope, CsphEOSDestroyData, PETSC_FALSE};
   return CsphEOSCreateWith(m, sizeof(MieGruneisen), &ops);
 }

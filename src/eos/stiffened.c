@@ -63,7 +63,7 @@ static PetscErrorCode SetFromOptionsStiffened(PetscOptionItems *PetscOptionsObje
 
 static PetscErrorCode Create(CsphMaterial *m, PetscErrorCode (*setfromoptions)(PetscOptionItems *, CsphMaterial *))
 {
-  const CsphEOSOps ops = {setfromoptions, Eval, Energy, Pmin, ShockSlope, CsphEOSDestroyData};
+  const CsphEOSOps ops = {setfromoptions, Eval, Energy, Pmin, ShockSlope, CsphEOSDestroyData, PETSC_FALSE};
 
   PetscFunctionBegin;
   PetscCall(CsphEOSCreateWith(m, sizeof(Stiffened), &ops));
