@@ -51,6 +51,7 @@ static PetscErrorCode SetFromOptions(PetscOptionItems *PetscOptionsObject, CsphM
 
 PetscErrorCode CsphEOSCreate_Tait(CsphMaterial *m)
 {
-  static const CsphEOSOps ops = {SetFromOptions, Eval, CsphEOSEnergyBarotropic, Pmin, ShockSlope, CsphEOSDestroyData, PETSC_FALSE};
+  static const CsphEOSOps ops = {SetFromOptions,     Eval,       CsphEOSEnergyBarotropic, Pmin, ShockSlope,
+                                 CsphEOSDestroyData, PETSC_FALSE};
   return CsphEOSCreateWith(m, sizeof(Tait), &ops);
 }
