@@ -235,8 +235,9 @@ TEST_CASE("a fluid pair's shear contact (-csph_gas_shear) is conservative and di
       CHECK(rel[1] < 1e-13); // round-off of ~10^4 pair terms, as for the other conservative terms
       CHECK(rel[2] < 1e-13);
       if (!std::string(geom).compare("planar")) CHECK(rel[0] < 1e-13);
-      // the random velocities of Perturb shear every pair: the shear contact takes kinetic energy,
-      // 2 Z |dv|^2 per pair, not a round-off difference
+      // the random velocities of Perturb shear every pair: in planar geometry each pair's shear contact
+      // takes kinetic energy at a rate proportional to Z_l Z_r/(Z_l + Z_r) |v_r - v_l|^2 >= 0 (measured:
+      // the rate 3.3 times the free-slip one); the bound only asks for more than round-off
       if (!std::string(geom).compare("planar")) CHECK(ke[1] < ke[0] - 1e-3 * std::fabs(ke[0]));
       for (CsphSim *&sim : sims) CsphSimDestroy(&sim);
     }
