@@ -131,6 +131,14 @@ endforeach()
 add_test(NAME sod_shear COMMAND ${PY} ${SRC}/test/check_shear.py $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts
          ${CMAKE_BINARY_DIR}/test-output/sod_shear 2 1e-4 1e-8 2.5e-3)
 
+# the talk's strain form with the volume relaxation (docs/method-notes.md 7e): Noh's plateau at the
+# committed dx within 2 % (measured +0.14 % planar, +0.01 % cylindrical; -25 % without the relaxation)
+foreach(case noh_planar noh_cylindrical)
+  add_test(NAME plateau_${case}_relax COMMAND ${PY} ${SRC}/test/check_plateau.py $<TARGET_FILE:csph_exe>
+           ${SRC}/cases/${case}.opts ${CMAKE_BINARY_DIR}/test-output/plateau_${case}_relax 0.02 -csph_strain contact
+           -csph_volume_relax 8)
+endforeach()
+
 # elastic waves (issue 12): a standing longitudinal and a shear mode in a periodic solid oscillate
 # at c_l and c_s within 1 % (the issue's bound; measured +0.01 % and -0.02 % at 100 particles per
 # wavelength, MUSCL + correction)

@@ -243,6 +243,32 @@ TEST_CASE("a fluid pair's shear contact (-csph_gas_shear) is conservative and di
     }
 }
 
+TEST_CASE("the volume relaxation (-csph_volume_relax) changes only the strain", "[conservation][relax]")
+{
+  // docs/method-notes.md 7e: it adds -ln(s_a) c_a/(tau h_a) to d eps_a/dt and nothing else, so momentum and
+  // energy stay exact, and on the perturbed blob (eps random within 0.1) the strain rates do change
+  for (const char *variant : kVariants) {
+    double              rel[3], dmax = 0;
+    std::vector<double> x0, x1;
+    CsphSim            *s0 = MakeSim(Blob("axisymmetric", "harmonic") + variant);
+    CsphSim            *s1 = MakeSim(Blob("axisymmetric", "harmonic") + variant + " -csph_volume_relax 8");
+    REQUIRE(s0);
+    REQUIRE(s1);
+    const auto  f0 = PerturbedRhs(s0, x0), f1 = PerturbedRhs(s1, x1);
+    const Slots S(s1);
+    for (size_t i = 0; i < f0.size(); i++)
+      if ((PetscInt)(i % S.bs) == S.eps) dmax = std::max(dmax, std::fabs(f1[i] - f0[i]));
+      else CHECK(f1[i] == f0[i]);
+    Imbalance(s1, rel);
+    INFO(variant << ": z-momentum " << rel[1] << ", energy " << rel[2] << ", largest change of a strain rate " << dmax);
+    CHECK(rel[1] < 1e-13); // as for the other conservative terms
+    CHECK(rel[2] < 1e-13);
+    CHECK(dmax > 1e-3); // ln(s) of volumes perturbed by e^(0.1 hash): O(0.1) c/(8 h), not round-off
+    CsphSimDestroy(&s0);
+    CsphSimDestroy(&s1);
+  }
+}
+
 TEST_CASE("a wall r = R conserves total energy per RHS: its mirror pairs share one weight", "[conservation][wall]")
 {
   // docs/method-notes.md 4: a's pair with the image b' of b and b's pair with a's image are mirror

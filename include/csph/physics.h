@@ -41,7 +41,8 @@ typedef struct {
   PetscReal           eta, h_max, axis_zone, axis_blend, kgc_eig_min, shock_s;
   CsphEnergyForm      energy;
   CsphStrainForm      strain;
-  PetscReal           gas_shear; /* -csph_gas_shear: shear impedance of a fluid pair, a fraction of its Z */
+  PetscReal           gas_shear;    /* -csph_gas_shear: shear impedance of a fluid pair, a fraction of its Z */
+  PetscReal           volume_relax; /* -csph_volume_relax: eps relaxes toward the tiling volume over this many h/c */
   CsphAxisEnergy      axis_energy;
   PetscReal           axis_background; /* < 0: the lowest pressure of the state, at least 0 */
   PetscReal           dual_eta;

@@ -292,6 +292,74 @@ static void StressRates(CsphRHS *r, const PetscReal *X, PetscReal *F)
   }
 }
 
+/* How far the evolved density is from the density of the particles' own volume: the kernel sum
+   s_a = sum_b S_b W_ab over the particles within the support (itself included, with h_a), S_b =
+   V_b / r_b the cross-section (tori) or volume (Cartesian) the evolved density gives particle b.
+   If those volumes tile the space, s_a = 1 (to the kernel's quadrature error); where the evolved
+   density is 25 % low the volumes are a third too large and s_a = 1.33, across a contact of
+   correct densities s stays 1 (unlike a summation density, which smears the jump). The density
+   of the particle's own volume is rho_a s_a. A particle whose neighbourhood is lopsided (a free
+   surface: |sum_b W_ab S_b (x_b - x_a)| > 0.1 s_a h_a) is marked as not interior; its sum misses
+   the outside. */
+typedef struct {
+  const CsphPart *ps;
+  PetscReal      *n, *m1; /* per sorted record: sum S W, and sum S W (x_b - x_a) */
+  CsphKernel      k;
+} OwnCtx;
+
+static void OwnPair(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab, void *vctx)
+{
+  OwnCtx         *c  = (OwnCtx *)vctx;
+  const PetscReal w  = CsphKernelW(&c->k, PetscSqrtReal(r2) / hab, hab);
+  const PetscReal wa = w * c->ps[j].V / c->ps[j].r, wb = w * c->ps[i].V / c->ps[i].r; /* S_b W for a, S_a W for b */
+  c->n[i] += wa;
+  c->n[j] += wb;
+  for (int d = 0; d < CSPH_DIM; d++) {
+    c->m1[i * CSPH_DIM + d] -= wa * dx[d];
+    c->m1[j * CSPH_DIM + d] += wb * dx[d];
+  }
+}
+
+/* The sums of every owned record (sorted index k): s_k and whether it is interior */
+static PetscErrorCode OwnSums(CsphRHS *r, PetscReal *s, PetscBool *interior)
+{
+  const PetscInt n = r->halo->nown;
+  OwnCtx         c;
+
+  PetscFunctionBegin;
+  PetscCall(PetscCalloc2(r->rec.n, &c.n, (size_t)r->rec.n * CSPH_DIM, &c.m1));
+  c.ps = r->ps;
+  c.k  = r->ph->kernel;
+  CsphCellWalk(&r->cl, r->ps, OwnPair, &c);
+  for (PetscInt k = 0; k < r->rec.n; k++) {
+    const CsphPart *p = &r->ps[k];
+    if (p->src >= n) continue;
+    s[k]        = c.n[k] + p->V / p->r * CsphKernelW(&c.k, 0.0, p->h);
+    interior[k] = (PetscBool)(PetscSqrtReal(CsphDot(&c.m1[k * CSPH_DIM], &c.m1[k * CSPH_DIM])) < 0.1 * s[k] * p->h);
+  }
+  PetscCall(PetscFree2(c.n, c.m1));
+  PetscFunctionReturn(0);
+}
+
+/* -csph_volume_relax tau (docs/method-notes.md 7e): d eps_a/dt -= ln(s_a) c_a/(tau h_a) for an interior
+   particle, so that the volumes the strain integrates relax toward the ones that tile the space */
+static PetscErrorCode VolumeRelax(CsphRHS *r)
+{
+  PetscReal *s;
+  PetscBool *in;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc2(r->rec.n, &s, r->rec.n, &in));
+  PetscCall(OwnSums(r, s, in));
+  for (PetscInt k = 0; k < r->rec.n; k++) {
+    const CsphPart *p = &r->ps[k];
+    if (p->src < r->halo->nown && in[k])
+      r->acc[k].deps -= PetscLogReal(s[k]) * p->Z / (p->rho * r->ph->volume_relax * p->h);
+  }
+  PetscCall(PetscFree2(s, in));
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
 {
   const CsphStateLayout *L  = r->L;
@@ -309,6 +377,7 @@ PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
   }
   if (CsphPhysicsGradients(ph)) PetscCall(CsphRHSGradients(r));
   PetscCall(CsphRHSPairs(r));
+  if (ph->volume_relax > 0) PetscCall(VolumeRelax(r));
   for (PetscInt k = 0; k < r->rec.n; k++) {
     const PetscInt i = r->ps[k].src;
     if (i >= n) continue;
@@ -353,39 +422,11 @@ PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
   PetscFunctionReturn(0);
 }
 
-/* How far the evolved density is from the density of the particles' own volume: the kernel sum
-   s_a = sum_b S_b W_ab over the particles within the support (itself included, with h_a), S_b =
-   V_b / r_b the cross-section (tori) or volume (Cartesian) the evolved density gives particle b.
-   If those volumes tile the space, s_a = 1 (to the kernel's quadrature error); where the evolved
-   density is 25 % low the volumes are a third too large and s_a = 1.33, across a contact of
-   correct densities s stays 1 (unlike a summation density, which smears the jump). The density
-   of the particle's own volume is rho_a s_a. A particle whose neighbourhood is lopsided (a free
-   surface: |sum_b W_ab S_b (x_b - x_a)| > 0.1 s_a h_a) is marked as not interior; its sum misses
-   the outside. */
-typedef struct {
-  const CsphPart *ps;
-  PetscReal      *n, *m1; /* per sorted record: sum S W, and sum S W (x_b - x_a) */
-  CsphKernel      k;
-} OwnCtx;
-
-static void OwnPair(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab, void *vctx)
-{
-  OwnCtx         *c  = (OwnCtx *)vctx;
-  const PetscReal w  = CsphKernelW(&c->k, PetscSqrtReal(r2) / hab, hab);
-  const PetscReal wa = w * c->ps[j].V / c->ps[j].r, wb = w * c->ps[i].V / c->ps[i].r; /* S_b W for a, S_a W for b */
-  c->n[i] += wa;
-  c->n[j] += wb;
-  for (int d = 0; d < CSPH_DIM; d++) {
-    c->m1[i * CSPH_DIM + d] -= wa * dx[d];
-    c->m1[j * CSPH_DIM + d] += wb * dx[d];
-  }
-}
-
 PetscErrorCode CsphRHSOwnDensity(CsphRHS *r, const PetscReal *X, PetscReal *rho_own, PetscBool *interior)
 {
   const PetscInt n = r->halo->nown;
-  PetscBool      ok;
-  OwnCtx         c;
+  PetscBool      ok, *in;
+  PetscReal     *s;
 
   PetscFunctionBegin;
   PetscCall(Prepare(r, X, &ok));
@@ -396,18 +437,15 @@ PetscErrorCode CsphRHSOwnDensity(CsphRHS *r, const PetscReal *X, PetscReal *rho_
     }
     PetscFunctionReturn(0);
   }
-  PetscCall(PetscCalloc2(r->rec.n, &c.n, (size_t)r->rec.n * CSPH_DIM, &c.m1));
-  c.ps = r->ps;
-  c.k  = r->ph->kernel;
-  CsphCellWalk(&r->cl, r->ps, OwnPair, &c);
+  PetscCall(PetscMalloc2(r->rec.n, &s, r->rec.n, &in));
+  PetscCall(OwnSums(r, s, in));
   for (PetscInt k = 0; k < r->rec.n; k++) {
     const CsphPart *p = &r->ps[k];
     if (p->src >= n) continue;
-    const PetscReal nk = c.n[k] + p->V / p->r * CsphKernelW(&c.k, 0.0, p->h);
-    rho_own[p->src]    = p->rho * nk;
-    interior[p->src] = (PetscBool)(PetscSqrtReal(CsphDot(&c.m1[k * CSPH_DIM], &c.m1[k * CSPH_DIM])) < 0.1 * nk * p->h);
+    rho_own[p->src]  = p->rho * s[k];
+    interior[p->src] = in[k];
   }
-  PetscCall(PetscFree2(c.n, c.m1));
+  PetscCall(PetscFree2(s, in));
   PetscFunctionReturn(0);
 }
 
