@@ -438,6 +438,27 @@ if __name__ == "__main__":
     sys.exit(0)
 
 
+def transverse_noise(outdir, margin=0.01):
+    """Snapshots of a planar Riemann problem (a 'riemann' reference, right-going shock into gas at
+    rest): [(t, std of the transverse velocity u_y, particle count)] over the shocked gas between the
+    contact + margin and the shock - margin, for every snapshot after t = 0. u_y is zero by symmetry:
+    what it holds is the lattice's own noise (docs/method-notes.md 7d)."""
+    import json
+    kind, prm = parse_reference(json.load(open(os.path.join(outdir, "run.json")))["reference"])
+    if kind != "riemann":
+        raise ValueError("transverse_noise needs a planar Riemann reference, not %r" % kind)
+    g, rhoR, pR, uR = prm.get("gamma", 1.4), prm["rhoR"], prm["pR"], prm.get("uR", 0.0)
+    pstar, ustar = riemann_star(prm["rhoL"], prm.get("uL", 0.0), prm["pL"], rhoR, uR, pR, g)
+    shock = uR + _sound(rhoR, pR, g, 0.0) * np.sqrt((g + 1) / (2 * g) * pstar / pR + (g - 1) / (2 * g))  # Toro 4.59
+    out = []
+    for fn in sorted(glob.glob(os.path.join(outdir, "snap_*.h5")))[1:]:
+        with h5py.File(fn) as f:
+            t, x, uy = float(f.attrs["time"]), f["position"][:, 0], f["velocity"][:, 1]
+        sel = (x > prm["x0"] + ustar * t + margin) & (x < prm["x0"] + shock * t - margin)
+        out.append((t, float(uy[sel].std()) if sel.sum() > 2 else 0.0, int(sel.sum())))
+    return out
+
+
 def shock_position_error(outdir, run, cache):
     """|x_shock(run) - x_shock(exact)|: the exact shock is the largest pressure jump of the
     reference profile (contacts carry none); the run's is where its pressure crosses the mid

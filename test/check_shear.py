@@ -7,13 +7,13 @@ the exact solution; exits 1 unless the shear contact keeps u_y below UY_MAX whil
 run's u_y exceeds UY_MIN (so the test sees the instability it cures) and L1(rho) with it stays
 below L1_MAX.
 Usage: check_shear.py CSPH_EXE CASE OUTDIR SHEAR UY_MIN UY_MAX L1_MAX"""
-import glob
 import os
 import re
 import subprocess
 import sys
 
-import h5py
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
+from csph_ref import transverse_noise  # noqa: E402
 
 if len(sys.argv) < 8:
     sys.exit(__doc__)
@@ -29,15 +29,12 @@ for k in ["0", shear]:
                        text=True)
     if r.returncode:
         sys.exit(f"run failed: {r.stderr[-600:]}")
-    with h5py.File(sorted(glob.glob(os.path.join(o, "snap_*.h5")))[-1]) as f:
-        t, x, uy = float(f.attrs["time"]), f["position"][:, 0], f["velocity"][:, 1]
-    # Sod's exact contact and shock speeds (gamma = 1.4, the case's states)
-    sel = (x > 0.5 + 0.92745 * t + 0.01) & (x < 0.5 + 1.75216 * t - 0.01)
+    _, uy, count = transverse_noise(o)[-1]
     e = subprocess.run([sys.executable, os.path.join(here, "..", "scripts", "csph_error"), o], capture_output=True,
                        text=True).stdout
     m = re.search(r"L1\(rho\)=([0-9.e+-]+)", e)
-    res[k] = (uy[sel].std(), float(m.group(1)) if m else float("nan"))
-    print(f"-csph_gas_shear {k}: u_y std {res[k][0]:.3e} over {sel.sum()} particles, L1(rho) {res[k][1]:.3e}")
+    res[k] = (uy, float(m.group(1)) if m else float("nan"))
+    print(f"-csph_gas_shear {k}: u_y std {uy:.3e} over {count} particles, L1(rho) {res[k][1]:.3e}")
 ok = res["0"][0] > uy_min and res[shear][0] < uy_max and res[shear][1] < l1_max
 print(f"bounds: free slip u_y > {uy_min:g}, shear u_y < {uy_max:g}, L1(rho) < {l1_max:g}: {'ok' if ok else 'FAILED'}")
 sys.exit(0 if ok else 1)
