@@ -46,8 +46,21 @@ foreach(case sod_planar sod_cylindrical)
   set_tests_properties(ranks_${case} PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 endforeach()
 
-# formal order of the default variant on the smooth acoustic wave (two resolutions)
-add_test(NAME order_acoustic_wave COMMAND ${PY} ${SRC}/test/check_order.py $<TARGET_FILE:csph_exe> ${CMAKE_BINARY_DIR}/test-output/order)
+# formal order of the default variant on the smooth acoustic wave (two resolutions): measured by
+# scripts/convergence acoustic_wave 1.85, 1.90, 2.07 between dx = 0.04 ... 0.005, so 1.8 fails on any
+# loss of second order but not on the scatter of the series
+add_test(NAME order_acoustic_wave COMMAND ${PY} ${SRC}/test/check_order.py $<TARGET_FILE:csph_exe> ${CMAKE_BINARY_DIR}/test-output/order
+         acoustic_wave 0.02,0.01 1.8 inf)
+# Sod converges with the candidate defaults of issue 11 (the talk's strain form with the volume
+# relaxation, the fluid pairs' shear contact, eta = 1.35; docs/method-notes.md 7e): between dx = 0.0025
+# and 0.00125 L1(rho) 1.99e-3 -> 1.15e-3 planar (order 0.79), 1.76e-3 -> 1.06e-3 cylindrical (0.74),
+# docs/results.md. Bounds: the issue's order 0.6 and its 1.5e-3 (asked at 0.000625, where they measure
+# 7.3e-4 and 6.0e-4: too long for ctest)
+foreach(case sod_planar sod_cylindrical)
+  add_test(NAME order_${case}_candidate COMMAND ${PY} ${SRC}/test/check_order.py $<TARGET_FILE:csph_exe>
+           ${CMAKE_BINARY_DIR}/test-output/order_${case} ${case} 0.0025,0.00125 0.6 1.5e-3 -csph_strain contact
+           -csph_volume_relax 8 -csph_gas_shear 2 -csph_eta 1.35)
+endforeach()
 
 # a clustered scene repartitioned mid-run, with an axis corner: same answer on 1 and 3 ranks
 add_test(NAME disk_in_gas COMMAND ${SRC}/test/check_disk.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/disk_in_gas.opts ${CMAKE_BINARY_DIR}/test-output/disk)
@@ -129,14 +142,15 @@ endforeach()
 # 2.46e-3 and 2.30e-3: the bounds 1e-4 (the instability is there without it), 1e-8 (the shear
 # contact holds it 5 decades lower) and 2.5e-3
 add_test(NAME sod_shear COMMAND ${PY} ${SRC}/test/check_shear.py $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts
-         ${CMAKE_BINARY_DIR}/test-output/sod_shear 2 1e-4 1e-8 2.5e-3)
+         ${CMAKE_BINARY_DIR}/test-output/sod_shear 0.0025 2 1e-4 1e-8 2.5e-3)
 
-# the talk's strain form with the volume relaxation (docs/method-notes.md 7e): Noh's plateau at the
-# committed dx within 2 % (measured +0.14 % planar, +0.01 % cylindrical; -25 % without the relaxation)
+# the candidate defaults (above): Noh's plateau at the committed dx within 2 % (measured -0.26 %
+# planar, -0.52 % cylindrical; at 0.0025 -0.06 % and -0.28 %; the talk's form is 25 % short without the
+# relaxation)
 foreach(case noh_planar noh_cylindrical)
-  add_test(NAME plateau_${case}_relax COMMAND ${PY} ${SRC}/test/check_plateau.py $<TARGET_FILE:csph_exe>
-           ${SRC}/cases/${case}.opts ${CMAKE_BINARY_DIR}/test-output/plateau_${case}_relax 0.02 -csph_strain contact
-           -csph_volume_relax 8)
+  add_test(NAME plateau_${case}_candidate COMMAND ${PY} ${SRC}/test/check_plateau.py $<TARGET_FILE:csph_exe>
+           ${SRC}/cases/${case}.opts ${CMAKE_BINARY_DIR}/test-output/plateau_${case}_candidate 0.02 -csph_strain contact
+           -csph_volume_relax 8 -csph_gas_shear 2 -csph_eta 1.35)
 endforeach()
 
 # elastic waves (issue 12): a standing longitudinal and a shear mode in a periodic solid oscillate

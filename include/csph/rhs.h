@@ -45,6 +45,7 @@ typedef struct {
   CsphCellList    cl;
   PetscReal       hmax; /* largest h of the evaluation, over all ranks */
   PetscReal       pbg;  /* background pressure of the near-axis zone's axial force (-csph_axis_background) */
+  PetscReal       sl;   /* the square (cubic) lattice's own kernel sum at h = eta (-csph_volume_relax) */
   /* step context set by the time loop: the state at the start of the step (for the halo-reach
      check) and the time of the stage */
   const PetscReal *x0;

@@ -3,6 +3,23 @@
 #include "../neighbours/walk.h"
 #include <csph/stress.h>
 
+/* The kernel sum of the square (3-D: cubic) lattice of unit spacing at h = eta: what s is on the lattices
+   the scenes start from when the volumes tile exactly (0.99976 for the cubic kernel at eta = 1.2,
+   1.00095 at 1.35; docs/method-notes.md 7e) */
+static PetscReal LatticeSum(const CsphKernel *k, PetscReal eta)
+{
+  const int n = (int)PetscCeilReal(2.0 * eta) + 1;
+  PetscReal s = 0.0;
+  for (int i = -n; i <= n; i++)
+    for (int j = -n; j <= n; j++)
+#if CSPH_DIM == 3
+      for (int l = -n; l <= n; l++) s += CsphKernelW(k, PetscSqrtReal((PetscReal)(i * i + j * j + l * l)) / eta, eta);
+#else
+      s += CsphKernelW(k, PetscSqrtReal((PetscReal)(i * i + j * j)) / eta, eta);
+#endif
+  return s;
+}
+
 PetscErrorCode CsphRHSCreate(MPI_Comm comm, const CsphPhysics *ph, const CsphDomain *dom, const CsphStateLayout *L,
                              CsphHalo *halo, CsphRHS *r)
 {
@@ -28,6 +45,7 @@ PetscErrorCode CsphRHSCreate(MPI_Comm comm, const CsphPhysics *ph, const CsphDom
   r->L    = L;
   r->halo = halo;
   r->ev   = ev;
+  r->sl   = LatticeSum(&ph->kernel, ph->eta);
   PetscFunctionReturn(0);
 }
 
@@ -341,8 +359,9 @@ static PetscErrorCode OwnSums(CsphRHS *r, PetscReal *s, PetscBool *interior)
   PetscFunctionReturn(0);
 }
 
-/* -csph_volume_relax tau (docs/method-notes.md 7e): d eps_a/dt -= ln(s_a) c_a/(tau h_a) for an interior
-   particle, so that the volumes the strain integrates relax toward the ones that tile the space */
+/* -csph_volume_relax tau (docs/method-notes.md 7e): d eps_a/dt -= ln(s_a/s_L) c_a/(tau h_a) for an interior
+   fluid particle, so that the volumes the strain integrates relax toward the ones that tile the space (s_L the
+   lattice's own sum, so that a lattice that tiles is left alone) */
 static PetscErrorCode VolumeRelax(CsphRHS *r)
 {
   PetscReal *s;
@@ -353,8 +372,10 @@ static PetscErrorCode VolumeRelax(CsphRHS *r)
   PetscCall(OwnSums(r, s, in));
   for (PetscInt k = 0; k < r->rec.n; k++) {
     const CsphPart *p = &r->ps[k];
-    if (p->src < r->halo->nown && in[k])
-      r->acc[k].deps -= PetscLogReal(s[k]) * p->Z / (p->rho * r->ph->volume_relax * p->h);
+    /* fluids only: a solid's compression is small, and its stiff pressure would take the sum's own lattice
+       error (the sand compaction's plateau pressure: -1.06 % with the sand relaxed, -0.84 % without) */
+    if (p->src < r->halo->nown && in[k] && !r->ph->mats.strength[p->mat].ops.moduli)
+      r->acc[k].deps -= PetscLogReal(s[k] / r->sl) * p->Z / (p->rho * r->ph->volume_relax * p->h);
   }
   PetscCall(PetscFree2(s, in));
   PetscFunctionReturn(0);
