@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The strained lattice's shear mode behind a Sod shock (docs/method-notes.md 7d): planar Sod at
-spacing DX (a strip 8 spacings high, as scripts/convergence runs it) to t = 0.2 on 2 ranks, without and with -csph_gas_shear (the fluid pairs' tangential
+spacing DX (a strip 8 spacings high, as scripts/convergence runs it) to t = 0.2 on 2 ranks, without and
+with -csph_gas_shear (the fluid pairs' tangential
 contact problem). Prints, for each, the standard deviation of the transverse velocity u_y (zero by
 symmetry) over the shocked light gas between contact + 0.01 and shock - 0.01 and L1(rho) against
 the exact solution; exits 1 unless the shear contact keeps u_y below UY_MAX while the free-slip
