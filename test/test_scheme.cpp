@@ -245,7 +245,7 @@ TEST_CASE("a fluid pair's shear contact (-csph_gas_shear) is conservative and di
 
 TEST_CASE("the volume relaxation (-csph_volume_relax) changes only the strain", "[conservation][relax]")
 {
-  // docs/method-notes.md 7e: it adds -ln(s_a) c_a/(tau h_a) to d eps_a/dt and nothing else, so momentum and
+  // docs/method-notes.md 7e: it adds -ln(s_a/s_L) c_a/(tau h_a) to d eps_a/dt and nothing else, so momentum and
   // energy stay exact, and on the perturbed blob (eps random within 0.1) the strain rates do change
   for (const char *variant : kVariants) {
     double              rel[3], dmax = 0;
@@ -267,6 +267,38 @@ TEST_CASE("the volume relaxation (-csph_volume_relax) changes only the strain", 
     CsphSimDestroy(&s0);
     CsphSimDestroy(&s1);
   }
+}
+
+TEST_CASE("the volume relaxation leaves a lattice that tiles alone, and a solid alone", "[relax]")
+{
+  // docs/method-notes.md 7e: it relaxes toward the square lattice's own kernel sum s_L, so a gas at rest on
+  // that lattice keeps zero strain rates; toward 1 they would be ln(s_L)/8 c/h = 3e-5 (eta 1.2) and 1.2e-4
+  // (eta 1.35) in units of c/h. A solid's strain is not relaxed: with a perturbed solid blob the rates are
+  // those without the option, bit for bit.
+  for (const char *eta : {"1.2", "1.35"}) {
+    CsphSim *sim = MakeSim(std::string(kGas) + kPeriodicBox +
+                           " -csph_dx 0.02 -csph_nbodies 1 -csph_body0_rho 1 -csph_body0_p 1 -csph_volume_relax 8"
+                           " -csph_eta " +
+                           eta);
+    REQUIRE(sim);
+    INFO("eta " << eta);
+    CHECK(MaxScaledRate(sim, 1.0) < 1e-12); // c = sqrt(1.4) ~ 1: the strain rate times h, like every other slot
+    CsphSimDestroy(&sim);
+  }
+  std::vector<double> x0, x1;
+  const std::string   solid = " -csph_geometry planar -csph_dx 0.03 -csph_nbodies 1 -csph_body0_shape disk"
+                              " -csph_body0_centre 0,0 -csph_body0_radius 0.3 -csph_body0_rho 1 -csph_body0_e 0" +
+                            SolidOptions("elastic");
+  CsphSim *s0 = MakeSim(solid), *s1 = MakeSim(solid + " -csph_volume_relax 8");
+  REQUIRE(s0);
+  REQUIRE(s1);
+  const auto f0 = PerturbedRhs(s0, x0), f1 = PerturbedRhs(s1, x1);
+  REQUIRE(f0.size() == f1.size());
+  size_t differ = 0;
+  for (size_t i = 0; i < f0.size(); i++) differ += f0[i] != f1[i];
+  CHECK(differ == 0);
+  CsphSimDestroy(&s0);
+  CsphSimDestroy(&s1);
 }
 
 TEST_CASE("a wall r = R conserves total energy per RHS: its mirror pairs share one weight", "[conservation][wall]")

@@ -95,10 +95,12 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
                               "Shear impedance of a fluid pair's tangential contact problem, as a fraction of its "
                               "acoustic impedance (0: free slip)",
                               0.0, &ph->gas_shear, CSPH_RANGE(0.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));
-    PetscCall(CsphOptionsReal("-csph_volume_relax",
-                              "Relax each interior particle's strain toward the volume that tiles its neighbourhood "
-                              "(sum_b V_b W_ab = 1) over this many h/c (0: off, the talk's)",
-                              0.0, &ph->volume_relax, CSPH_RANGE(0.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));
+    PetscCall(
+      CsphOptionsReal("-csph_volume_relax",
+                      "Relax each interior fluid particle's strain toward the volume that tiles its neighbourhood "
+                      "(sum_b V_b W_ab = that of the square lattice at this eta) over this many h/c (0: off, "
+                      "the talk's)",
+                      0.0, &ph->volume_relax, CSPH_RANGE(0.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));
   }
   {
     PetscInt ae = CSPH_AXIS_ENERGY_EXCHANGE;
