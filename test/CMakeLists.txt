@@ -51,15 +51,14 @@ endforeach()
 # loss of second order but not on the scatter of the series
 add_test(NAME order_acoustic_wave COMMAND ${PY} ${SRC}/test/check_order.py $<TARGET_FILE:csph_exe> ${CMAKE_BINARY_DIR}/test-output/order
          acoustic_wave 0.02,0.01 1.8 inf)
-# Sod converges with the candidate defaults of issue 11 (the talk's strain form with the volume
-# relaxation, the fluid pairs' shear contact, eta = 1.35; docs/method-notes.md 7e): between dx = 0.0025
-# and 0.00125 L1(rho) 1.99e-3 -> 1.15e-3 planar (order 0.79), 1.76e-3 -> 1.06e-3 cylindrical (0.74),
+# Sod converges with the defaults of issue 11 (the talk's strain form with the volume relaxation, the
+# fluid pairs' shear contact, eta = 1.35; docs/method-notes.md 7e): between dx = 0.0025 and 0.00125
+# L1(rho) 1.98e-3 -> 1.14e-3 planar (order 0.79), 1.76e-3 -> 1.05e-3 cylindrical (0.74),
 # docs/results.md. Bounds: the issue's order 0.6 and its 1.5e-3 (asked at 0.000625, where they measure
 # 7.3e-4 and 6.0e-4: too long for ctest)
 foreach(case sod_planar sod_cylindrical)
-  add_test(NAME order_${case}_candidate COMMAND ${PY} ${SRC}/test/check_order.py $<TARGET_FILE:csph_exe>
-           ${CMAKE_BINARY_DIR}/test-output/order_${case} ${case} 0.0025,0.00125 0.6 1.5e-3 -csph_strain contact
-           -csph_volume_relax 8 -csph_gas_shear 2 -csph_eta 1.35)
+  add_test(NAME order_${case} COMMAND ${PY} ${SRC}/test/check_order.py $<TARGET_FILE:csph_exe>
+           ${CMAKE_BINARY_DIR}/test-output/order_${case} ${case} 0.0025,0.00125 0.6 1.5e-3)
 endforeach()
 
 # a clustered scene repartitioned mid-run, with an axis corner: same answer on 1 and 3 ranks
@@ -122,14 +121,14 @@ add_test(NAME failure COMMAND ${SRC}/test/check_failure.sh $<TARGET_FILE:csph_ex
 set_tests_properties(failure PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 
 # reduced-size extreme cases that the code survives (the full suite: scripts/stability_report)
-foreach(case toro3 toro123 toro123_full water_air noh_cylindrical sedov_cylindrical leblanc axis_inflow)
+foreach(case toro3 toro123 toro123_full water_air noh_cylindrical sedov_cylindrical leblanc leblanc_full axis_inflow)
   add_test(NAME extreme_${case} COMMAND ${PY} ${SRC}/test/check_extreme.py ${CMAKE_BINARY_DIR} ${case})
 endforeach()
 
 # density behind a strong shock (Noh, planar and cylindrical, at the committed dx = 0.005 and at
 # 0.0025): the mean over 0.3-0.8 of the shock position within 2 % of the exact 4 and 16. Measured
-# -0.4 % and +0.1 % (planar), +0.6 % and +0.3 % (cylindrical), docs/results.md; the talk's strain
-# form (-csph_strain contact) is 25 % short at every resolution.
+# -0.26 % and -0.06 % (planar), -0.52 % and -0.28 % (cylindrical), docs/results.md; the talk's strain
+# form without the volume relaxation (-csph_volume_relax 0) is 25 % short at every resolution.
 foreach(case noh_planar noh_cylindrical)
   add_test(NAME plateau_${case} COMMAND ${PY} ${SRC}/test/check_plateau.py $<TARGET_FILE:csph_exe> ${SRC}/cases/${case}.opts
            ${CMAKE_BINARY_DIR}/test-output/plateau_${case} 0.02)
@@ -138,20 +137,12 @@ foreach(case noh_planar noh_cylindrical)
 endforeach()
 
 # the strained lattice's shear mode behind Sod's shock (docs/method-notes.md 7d): planar Sod at dx
-# 0.0025, free slip and -csph_gas_shear 2. Measured u_y std 8.5e-3 and 3.7e-11 at t = 0.2, L1(rho)
-# 2.46e-3 and 2.30e-3: the bounds 1e-4 (the instability is there without it), 1e-8 (the shear
-# contact holds it 5 decades lower) and 2.5e-3
+# 0.00125, free slip (-csph_gas_shear 0) and the default 2. Measured u_y std 2.1e-4 and 2.1e-9 at
+# t = 0.2, L1(rho) 1.41e-3 and 1.14e-3 (at 0.0025 the free-slip mode has not grown yet: 2.5e-10): the
+# bounds 3e-5 (the instability is there without it), 1e-8 (the shear contact holds it 5 decades
+# lower) and the issue's 1.5e-3
 add_test(NAME sod_shear COMMAND ${PY} ${SRC}/test/check_shear.py $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts
-         ${CMAKE_BINARY_DIR}/test-output/sod_shear 0.0025 2 1e-4 1e-8 2.5e-3)
-
-# the candidate defaults (above): Noh's plateau at the committed dx within 2 % (measured -0.26 %
-# planar, -0.52 % cylindrical; at 0.0025 -0.06 % and -0.28 %; the talk's form is 25 % short without the
-# relaxation)
-foreach(case noh_planar noh_cylindrical)
-  add_test(NAME plateau_${case}_candidate COMMAND ${PY} ${SRC}/test/check_plateau.py $<TARGET_FILE:csph_exe>
-           ${SRC}/cases/${case}.opts ${CMAKE_BINARY_DIR}/test-output/plateau_${case}_candidate 0.02 -csph_strain contact
-           -csph_volume_relax 8 -csph_gas_shear 2 -csph_eta 1.35)
-endforeach()
+         ${CMAKE_BINARY_DIR}/test-output/sod_shear 0.00125 2 3e-5 1e-8 1.5e-3)
 
 # elastic waves (issue 12): a standing longitudinal and a shear mode in a periodic solid oscillate
 # at c_l and c_s within 1 % (the issue's bound; measured +0.01 % and -0.02 % at 100 particles per

@@ -22,21 +22,32 @@ build, case = sys.argv[1], sys.argv[2]
 # leblanc 4.11e-2, water_air 7.85, toro123 3.90e-2, and energy drifts of 1e-3 to 15 % on the axis
 # cases; every drift is now round-off. The shock-position error is the distance of the nearest
 # mid-pressure crossing to the exact shock, a fraction of a spacing (dx = 0.01: Noh 0.13 dx).
-AXIS_L1, AXIS_SHOCK = 7.099e-01, 2.086e-03
-NOH_L1, NOH_SHOCK = 6.479e-01, 1.329e-03
-SEDOV_L1, SEDOV_SHOCK = 1.144e-01, 8.240e-05
-LEBLANC_L1, LEBLANC_SHOCK = 2.222e-02, 1.290e-01
+# Re-measured with the defaults of 2026-12-24 (the talk's strain form with the volume relaxation, the
+# fluid pairs' shear contact, eta = 1.35; docs/method-notes.md 7e). Before -> now, L1(rho): toro3 0.171 ->
+# 0.0350, toro123 3.85e-2 -> 3.55e-2, toro123_full 2.40e-2 -> 3.22e-2 (worse: the relaxation on the
+# double rarefaction's stretched lattice, whose kernel sum is biased high; 2.20e-2 without it), water_air
+# 5.06 -> 3.22, noh 0.648 -> 0.491, sedov 0.114 -> 0.0840, leblanc 2.22e-2 -> 1.68e-2 (full size 1.37e-2 ->
+# 9.39e-3), axis_inflow 0.710 -> 0.635. Shock positions: toro3 7.7e-6 -> 5.2e-4, noh 1.3e-3 -> 3.2e-3, axis
+# 2.1e-3 -> 1.7e-3, and two beyond half a spacing: sedov 8.2e-5 -> 1.39e-2 (1.4 dx; the shear contact's
+# dissipation in the diverging flow: 5.2e-3 without it, and 5.5e-3 = 1.1 dx at the committed dx 0.005) and
+# leblanc 0.129 -> 0.756 (eta = 1.35 at the reduced size, 0.25 at 1.2: the light gas's first particles at the
+# contact overheated and underdense over more of its coarse layer; at full size 0.229 -> 0.237, hence
+# leblanc_full).
+AXIS_L1, AXIS_SHOCK = 6.355e-01, 1.658e-03
+NOH_L1, NOH_SHOCK = 4.911e-01, 3.187e-03
+SEDOV_L1, SEDOV_SHOCK = 8.401e-02, 1.388e-02
+LEBLANC_L1, LEBLANC_SHOCK = 1.684e-02, 7.561e-01
 # case: (options at reduced size, measured L1(rho), measured shock error)
 CASES = {
     # strong shock: the acoustic impedance lets the rarefaction tail go negative, the shock
     # impedance holds (before/after in docs/stability/report-reduced.md)
-    "toro3": (["-csph_dx", "0.005"], 1.711e-01, 7.671e-06),
+    "toro3": (["-csph_dx", "0.005"], 3.495e-02, 5.229e-04),
     # two rarefactions into near-vacuum (the default MUSCL + correction); at full size it failed
     # (negative e at step 340) until the contact pressure was floored at -p_inf (0 for a gas)
-    "toro123": (["-csph_dx", "0.005"], 3.851e-02, None),
-    "toro123_full": ([], 2.399e-02, None),
+    "toro123": (["-csph_dx", "0.005"], 3.549e-02, None),
+    "toro123_full": ([], 3.225e-02, None),
     # stiffened-gas water against air (no reconstruction across the interface)
-    "water_air": (["-csph_dx", "0.005"], 5.056e+00, None),
+    "water_air": (["-csph_dx", "0.005"], 3.221e+00, None),
     # cold implosion onto the axis with the default MUSCL + correction and the two-shock impedance
     # of the case file; the axis zone and the internal-energy state make the energy drift non-zero,
     # bounded from the measurement like the errors
@@ -50,6 +61,8 @@ CASES = {
     # 1e3 density and 1e9 pressure ratio (the case's variant: MUSCL + correction, two-shock
     # impedance; its spacings and h cap doubled)
     "leblanc": (["-csph_dx", "0.02", "-csph_body1_dx", "0.04"], LEBLANC_L1, LEBLANC_SHOCK),
+    # the committed size (7200 particles, 50 s on 2 ranks): shock 12 light-gas spacings ahead, as before
+    "leblanc_full": ([], 9.394e-03, 2.369e-01),
 }
 extra, l1_meas, shock_meas = CASES[case]
 case = case.replace("_full", "")

@@ -71,8 +71,12 @@ TEST_CASE("a uniform state at rest next to the axis: exact in the axis zone, bou
        {" -csph_reconstruction none -csph_correction none", " -csph_reconstruction none -csph_correction kgc",
         " -csph_correction kgc -csph_reconstruction muscl"})
     for (const char *scheme : {"harmonic", "arithmetic", "geometric", "parshikov2000"}) {
-      std::string opts =
-        std::string(kGas) + variant + " -csph_geometry axisymmetric -csph_scheme " + scheme +
+      // the bounds below were measured at eta = 1.2, where the arithmetic and geometric factors' O(h/r)
+      // part is smaller (at 1.35 the arithmetic one without correction reaches 1.95 times the defect); the
+      // harmonic scheme, the default, is checked at the default eta
+      const std::string eta = std::string(scheme) == "harmonic" ? "" : " -csph_eta 1.2";
+      std::string       opts =
+        std::string(kGas) + variant + eta + " -csph_geometry axisymmetric -csph_scheme " + scheme +
         " -csph_dx 0.01 -csph_domain 0,0.3,0,0.1 -csph_bc_xhi wall -csph_bc_ylo periodic -csph_bc_yhi periodic"
         " -csph_nbodies 1 -csph_body0_box 0,0.3,0,0.1 -csph_body0_rho 1 -csph_body0_p 1";
       CsphSim *sim = MakeSim(opts);
@@ -219,7 +223,7 @@ TEST_CASE("a fluid pair's shear contact (-csph_gas_shear) is conservative and di
       double   rel[3], ke[2];
       CsphSim *sims[2];
       for (int s = 0; s < 2; s++) {
-        sims[s] = MakeSim(Blob(geom, "harmonic") + variant + (s ? " -csph_gas_shear 2" : ""));
+        sims[s] = MakeSim(Blob(geom, "harmonic") + variant + (s ? " -csph_gas_shear 2" : " -csph_gas_shear 0"));
         REQUIRE(sims[s]);
         std::vector<double> x;
         const auto          f = PerturbedRhs(sims[s], x);
@@ -250,7 +254,7 @@ TEST_CASE("the volume relaxation (-csph_volume_relax) changes only the strain", 
   for (const char *variant : kVariants) {
     double              rel[3], dmax = 0;
     std::vector<double> x0, x1;
-    CsphSim            *s0 = MakeSim(Blob("axisymmetric", "harmonic") + variant);
+    CsphSim            *s0 = MakeSim(Blob("axisymmetric", "harmonic") + variant + " -csph_volume_relax 0");
     CsphSim            *s1 = MakeSim(Blob("axisymmetric", "harmonic") + variant + " -csph_volume_relax 8");
     REQUIRE(s0);
     REQUIRE(s1);
@@ -289,7 +293,7 @@ TEST_CASE("the volume relaxation leaves a lattice that tiles alone, and a solid 
   const std::string   solid = " -csph_geometry planar -csph_dx 0.03 -csph_nbodies 1 -csph_body0_shape disk"
                               " -csph_body0_centre 0,0 -csph_body0_radius 0.3 -csph_body0_rho 1 -csph_body0_e 0" +
                             SolidOptions("elastic");
-  CsphSim *s0 = MakeSim(solid), *s1 = MakeSim(solid + " -csph_volume_relax 8");
+  CsphSim *s0 = MakeSim(solid + " -csph_volume_relax 0"), *s1 = MakeSim(solid + " -csph_volume_relax 8");
   REQUIRE(s0);
   REQUIRE(s1);
   const auto f0 = PerturbedRhs(s0, x0), f1 = PerturbedRhs(s1, x1);
@@ -556,9 +560,9 @@ TEST_CASE("a near-vacuum particle at the h cap does not drive its neighbours", "
 {
   for (const char *variant : kVariants)
     for (double alpha : {0.0, 1.0}) {
-      // lattice h = 1.2 dx = 0.012; the cap 0.0125 holds only the vacuum particle
+      // lattice h = 1.35 dx = 0.0135 (the default eta); the cap 0.014 holds only the vacuum particle
       CsphSim *sim = MakeSim(std::string(kGas) + variant + kPeriodicBox +
-                             " -csph_dx 0.01 -csph_nbodies 1 -csph_body0_rho 1 -csph_body0_p 1 -csph_h_max 0.0125 "
+                             " -csph_dx 0.01 -csph_nbodies 1 -csph_body0_rho 1 -csph_body0_p 1 -csph_h_max 0.014 "
                              "-csph_h_max_weight held");
       REQUIRE(sim);
       State       s = GetState(sim);

@@ -190,11 +190,12 @@ static void ShearModeErrors(const char *variant, double dx, double err[3])
 TEST_CASE("solids: a shear mode's rates are the continuum's (stress power into e, traction into U, Hooke into S)",
           "[solid][rates]")
 {
-  // bounds: 1.25 times the largest of the three errors measured at 100 particles per wavelength
-  // (first order 5.5e-2, MUSCL 1.4e-2, correction 4.8e-2, MUSCL + correction 8.1e-3). Without the
+  // bounds: 1.25 times the largest of the three errors measured at 100 particles per wavelength, at
+  // the default eta = 1.35 (first order 5.6e-2, MUSCL 2.0e-2, correction 5.5e-2, MUSCL + correction
+  // 7.7e-3; at the former eta = 1.2: 5.5e-2, 1.4e-2, 4.8e-2, 8.1e-3). Without the
   // reconstruction the Riemann part (tau_r - tau_l)/(2 Z_s) of the contact velocity is O(k dx) of
   // the velocity term; the limiter clips at the mode's extrema, so the largest error is first order
-  const double bound[4] = {0.07, 0.018, 0.06, 0.01};
+  const double bound[4] = {0.07, 0.025, 0.06, 0.01};
   double       err[3], fine[3];
   for (int v = 0; v < 4; v++) {
     ShearModeErrors(kSolidVariants[v], 0.01, err);

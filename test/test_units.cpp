@@ -326,9 +326,10 @@ TEST_CASE("field table: the swarm fields come first, every snapshot field is in 
 TEST_CASE("density diagnostic: zero on a uniform lattice, the deficit of an evolved density that is too low",
           "[units][diagnostic]")
 {
-  // the kernel sum of the neighbours' volumes is 1 where the evolved densities tile the space (to
-  // the cubic spline's lattice quadrature, eta = 1.2: measured 2.4e-4 on the acoustic wave); with
-  // every eps raised by ln(4/3) the evolved density is 25 % low and the diagnostic must say so
+  // the kernel sum of the neighbours' volumes, over the square lattice's own sum s_L, is 1 where the
+  // evolved densities tile the lattice (to round-off); with every eps raised by ln(4/3) the evolved
+  // density is 25 % low and the diagnostic must say so, to the lattice quadrature at the grown
+  // h = 1.35 sqrt(4/3) = 1.56 spacings against s_L at 1.35 (measured 1.8e-3)
   CsphSim *sim = MakeSim(
     " -csph_materials gas -csph_progress 0 -csph_geometry planar -csph_dx 0.02 -csph_domain 0,0.4,0,0.4"
     " -csph_bc_xlo periodic -csph_bc_xhi periodic -csph_bc_ylo periodic -csph_bc_yhi periodic"
@@ -348,7 +349,7 @@ TEST_CASE("density diagnostic: zero on a uniform lattice, the deficit of an evol
     }
     RestoreState(sim, s);
     INFO("eps shift " << shift << ": largest deviation of rho/rho_own - 1 from the expected " << worst);
-    CHECK(worst < 2e-3);
+    CHECK(worst < (shift > 0 ? 2e-3 : 1e-12));
   }
   CsphSimDestroy(&sim);
 }

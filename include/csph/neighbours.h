@@ -13,10 +13,10 @@ extern "C" {
 typedef struct CsphCellList CsphCellList;
 struct CsphCellList {
   PetscReal lo[CSPH_DIM], size;
-  PetscInt  nc[CSPH_DIM];
-  PetscInt *start; /* ncell + 1 offsets into the sorted order */
-  PetscInt *order; /* sorted position -> original index */
-  PetscInt *cell;  /* original index -> cell (work) */
+  PetscInt  k0[CSPH_DIM], nc[CSPH_DIM]; /* lo = k0 size; a point's cell is floor(x/size) - k0 */
+  PetscInt *start;                      /* ncell + 1 offsets into the sorted order */
+  PetscInt *order;                      /* sorted position -> original index */
+  PetscInt *cell;                       /* original index -> cell (work) */
   PetscInt  cap_cells, cap_n;
   /* records whose h exceeds hlarge are visited apart (CsphCellWalk): the cells are sized for the
      others, so a few particles of a large h (near vacuum) do not make the search O(N^2) */

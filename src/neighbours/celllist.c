@@ -2,6 +2,15 @@
 #include <stdlib.h>
 #include "walk.h"
 
+/* The cell coordinate of x along d: floor(x/size) - k0, a function of x alone, so a particle lies in
+   the same cell on every rank. (x - lo)/size with the rank's own lo = k0 size rounds differently for a
+   particle on a cell face: Sod's lattice at eta = 1.35 has a column at 5 cells of 2.7 spacings, and
+   its pairs were summed in an order that depended on the rank count.) */
+static inline PetscInt CellCoord(const CsphCellList *cl, PetscReal x, int d)
+{
+  return (PetscInt)PetscFloorReal(x / cl->size) - cl->k0[d];
+}
+
 PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *x, PetscInt stride, PetscReal size,
                                  const PetscInt64 *key)
 {
@@ -27,15 +36,16 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
   cl->size = size;
   cl->nlev = 1;
   for (int d = 0; d < CSPH_DIM; d++) {
-    const PetscReal nd = PetscFloorReal((hi[d] - PetscFloorReal(lo[d] / size) * size) / size) + 1;
+    const PetscReal nd = PetscFloorReal(hi[d] / size) - PetscFloorReal(lo[d] / size) + 1;
     /* particles spread over more than 1e8 kernel supports: no list of cells can hold that */
     PetscCheck(nd < 1e8 && cells * nd < 1e8, PETSC_COMM_SELF, PETSC_ERR_SUP,
                "cell list: the particles span %g kernel supports (%g); cap the smoothing length with -csph_h_max or "
                "check the scene",
                (double)nd, (double)size);
     cells *= (PetscInt64)nd;
-    cl->lo[d] = PetscFloorReal(lo[d] / size) * size; /* anchored: the same cells on every rank */
-    cl->nc[d] = (PetscInt)((hi[d] - cl->lo[d]) / size) + 1;
+    cl->k0[d] = (PetscInt)PetscFloorReal(lo[d] / size); /* anchored: the same cells on every rank */
+    cl->lo[d] = cl->k0[d] * size;
+    cl->nc[d] = (PetscInt)nd;
     ncell *= cl->nc[d];
   }
   if (ncell + 1 > cl->cap_cells) {
@@ -53,8 +63,8 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
   for (PetscInt i = 0; i < n; i++) {
     PetscInt c = 0;
     for (int d = CSPH_DIM - 1; d >= 0; d--) {
-      PetscInt k = (PetscInt)((x[i * stride + d] - cl->lo[d]) / size);
-      c          = c * cl->nc[d] + PetscMin(k, cl->nc[d] - 1);
+      PetscInt k = CellCoord(cl, x[i * stride + d], d);
+      c          = c * cl->nc[d] + PetscMin(PetscMax(k, 0), cl->nc[d] - 1);
     }
     cl->cell[i] = c;
     cl->start[c + 1]++;
@@ -241,8 +251,8 @@ static void ReachPairs(const CsphCellList *g, PetscInt off, const PetscReal *pt,
   const PetscReal *a = &pt[PT_STRIDE * i];
   PetscInt         lo[CSPH_DIM], hi[CSPH_DIM], span = 1;
   for (int d = 0; d < CSPH_DIM; d++) {
-    lo[d] = PetscMax(0, (PetscInt)PetscFloorReal((a[d] - R - g->lo[d]) / g->size));
-    hi[d] = PetscMin(g->nc[d] - 1, (PetscInt)PetscFloorReal((a[d] + R - g->lo[d]) / g->size));
+    lo[d] = PetscMax(0, CellCoord(g, a[d] - R, d));
+    hi[d] = PetscMin(g->nc[d] - 1, CellCoord(g, a[d] + R, d));
     span *= hi[d] >= lo[d] ? hi[d] - lo[d] + 1 : 0;
   }
   for (PetscInt sp = 0; sp < span; sp++) {

@@ -41,8 +41,10 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
   PetscCall(
     CsphOptionsRegistry("-csph_kernel", "Smoothing kernel", CsphKernelList, "cubic", name, sizeof(name), &create));
   PetscCall((*create)(&ph->kernel));
-  PetscCall(CsphOptionsReal("-csph_eta", "Smoothing length factor: h = eta sqrt(S), S the particle cross-section", 1.2,
-                            &ph->eta, CSPH_RANGE(0.5, 4.0, PETSC_TRUE, PETSC_TRUE), NULL));
+  PetscCall(CsphOptionsReal("-csph_eta",
+                            "Smoothing length factor: h = eta sqrt(S), S the particle cross-section (1.35: the "
+                            "strained lattice's kernel sum within 0.1 %, docs/method-notes.md 7e)",
+                            1.35, &ph->eta, CSPH_RANGE(0.5, 4.0, PETSC_TRUE, PETSC_TRUE), NULL));
   PetscCall(CsphOptionsReal("-csph_h_max",
                             "Largest smoothing length (near-vacuum particles would otherwise reach everything)",
                             PETSC_MAX_REAL, &ph->h_max, CSPH_POSITIVE, NULL));
@@ -84,7 +86,7 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
     "Dual energy: the pressure takes E - |U|^2/2 where that is at least this fraction of E, else the tracked e", 1e-3,
     &ph->dual_eta, CSPH_RANGE(0.0, 1.0, PETSC_FALSE, PETSC_FALSE), NULL));
   {
-    PetscInt strain = CSPH_STRAIN_SPLIT;
+    PetscInt strain = CSPH_STRAIN_CONTACT;
     PetscCall(CsphOptionsChoice(
       "-csph_strain",
       "Contact velocity of the strain equation: contact (the talk's U* - U_a, eqs. 12, 15) or split (mean of the "
@@ -92,15 +94,15 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
       CsphStrainNames, &strain, NULL));
     ph->strain = (CsphStrainForm)strain;
     PetscCall(CsphOptionsReal("-csph_gas_shear",
-                              "Shear impedance of a fluid pair's tangential contact problem, as a fraction of its "
-                              "acoustic impedance (0: free slip)",
-                              0.0, &ph->gas_shear, CSPH_RANGE(0.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));
+                              "Shear impedance of a fluid pair's tangential contact problem, as a fraction of each "
+                              "particle's own acoustic impedance rho c (0: free slip, the talk's)",
+                              2.0, &ph->gas_shear, CSPH_RANGE(0.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));
     PetscCall(
       CsphOptionsReal("-csph_volume_relax",
                       "Relax each interior fluid particle's strain toward the volume that tiles its neighbourhood "
                       "(sum_b V_b W_ab = that of the square lattice at this eta) over this many h/c (0: off, "
                       "the talk's)",
-                      0.0, &ph->volume_relax, CSPH_RANGE(0.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));
+                      8.0, &ph->volume_relax, CSPH_RANGE(0.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));
   }
   {
     PetscInt ae = CSPH_AXIS_ENERGY_EXCHANGE;

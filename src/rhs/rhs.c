@@ -463,7 +463,9 @@ PetscErrorCode CsphRHSOwnDensity(CsphRHS *r, const PetscReal *X, PetscReal *rho_
   for (PetscInt k = 0; k < r->rec.n; k++) {
     const CsphPart *p = &r->ps[k];
     if (p->src >= n) continue;
-    rho_own[p->src]  = p->rho * s[k];
+    /* relative to the lattice's own sum s_L, as the volume relaxation: a lattice whose volumes tile
+       exactly reads its own density, not the kernel's aliasing (+9.5e-4 at eta = 1.35) */
+    rho_own[p->src]  = p->rho * s[k] / r->sl;
     interior[p->src] = in[k];
   }
   PetscCall(PetscFree2(s, in));

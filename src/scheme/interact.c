@@ -194,14 +194,18 @@ static inline void ShearContact(PetscReal Zl, PetscReal Zr, const PetscReal vl[C
     vs[k] = z > 0 ? (Zl * vl[k] + Zr * vr[k] + tr[k] - tl[k]) / z : 0.5 * (vl[k] + vr[k]);
   }
 }
-/* -csph_gas_shear: the shear impedances of a pair of fluids, a fraction of their acoustic ones
-   (docs/method-notes.md 7d: the tangential contact problem damps the strained lattice's shear
-   mode, which the normal one cannot see); 0 gives the inviscid free slip */
-static inline void FluidShear(const ForceCtx *ctx, const CsphContactState *l, const CsphContactState *r, PetscReal *Zl,
-                              PetscReal *Zr)
+/* -csph_gas_shear: the shear impedances of a pair of fluids, a fraction of the two particles'
+   own acoustic impedances rho c (docs/method-notes.md 7d: the tangential contact problem damps the
+   strained lattice's shear mode, which the normal one cannot see); 0 gives the inviscid free
+   slip. Not the impedances of the reconstructed states nor the two-shock ones Solve leaves in l.Z:
+   across a contact MUSCL takes a side's density toward the other's (LeBlanc's 1e-3 gas met the
+   1e3 times denser one at 0.4), and rho c (1 + s |du|/c) of a cold gas ahead of a strong shock is
+   thousands of times its rho c. Either gives the light particle a shear drag far stiffer than the
+   time step (measured: LeBlanc's first light column thrown back at -84 in 4 steps of cfl/10). */
+static inline void FluidShear(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscReal *Zl, PetscReal *Zr)
 {
-  *Zl = ctx->gshear * l->Z;
-  *Zr = ctx->gshear * r->Z;
+  *Zl = ctx->gshear * a->Z;
+  *Zr = ctx->gshear * b->Z;
 }
 /* First order (eqs. 12-14): particle values are the contact states. */
 static inline void PairFirstOrder(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab,
@@ -244,7 +248,7 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, const PetscReal dx[CSP
       vl[k] = a->u[k] + l.U * e[k];
       vr[k] = b->u[k] + r.U * e[k];
     }
-    FluidShear(ctx, &l, &r, &Zsl, &Zsr);
+    FluidShear(ctx, a, b, &Zsl, &Zsr);
     ShearContact(Zsl, Zsr, vl, vr, zero, zero, ts, vs);
     const PetscReal w = CsphDot(ts, vs);
     for (int k = 0; k < CSPH_DIM; k++) {
@@ -451,7 +455,7 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
     }
     if (release && Ps <= 0) { /* separating faces: no shear */
     } else if (solid && ctx->ss[i].Zs + ctx->ss[j].Zs > 0) Zsl = ctx->ss[i].Zs, Zsr = ctx->ss[j].Zs;
-    else FluidShear(ctx, &l, &r, &Zsl, &Zsr);
+    else FluidShear(ctx, a, b, &Zsl, &Zsr);
     ShearContact(Zsl, Zsr, vl, vr, tl, tr, ts, vs);
     const PetscReal Pw = Ps * Us - nn * CsphDot(ts, vs), ta = ca / a->rho, tb = cb / b->rho, za = ea / a->rho,
                     zb = eb / b->rho;
