@@ -31,8 +31,8 @@ build, case = sys.argv[1], sys.argv[2]
 # 2.1e-3 -> 1.7e-3, and two beyond half a spacing: sedov 8.2e-5 -> 1.39e-2 (1.4 dx; the shear contact's
 # dissipation in the diverging flow: 5.2e-3 without it, and 5.5e-3 = 1.1 dx at the committed dx 0.005) and
 # leblanc 0.129 -> 0.756 (eta = 1.35 at the reduced size, 0.25 at 1.2: the light gas's first particles at the
-# contact overheated and underdense over more of its coarse layer; at full size 0.229 -> 0.237, hence
-# leblanc_full).
+# contact overheated and underdense over more of its coarse layer; at full size 0.097 -> 0.237, 12 light-gas
+# spacings, no single option giving it back: docs/results.md, issue 11; hence leblanc_full).
 AXIS_L1, AXIS_SHOCK = 6.355e-01, 1.658e-03
 NOH_L1, NOH_SHOCK = 4.911e-01, 3.187e-03
 SEDOV_L1, SEDOV_SHOCK = 8.401e-02, 1.388e-02
@@ -61,7 +61,7 @@ CASES = {
     # 1e3 density and 1e9 pressure ratio (the case's variant: MUSCL + correction, two-shock
     # impedance; its spacings and h cap doubled)
     "leblanc": (["-csph_dx", "0.02", "-csph_body1_dx", "0.04"], LEBLANC_L1, LEBLANC_SHOCK),
-    # the committed size (7200 particles, 50 s on 2 ranks): shock 12 light-gas spacings ahead, as before
+    # the committed size (7200 particles, 50 s on 2 ranks): shock 12 light-gas spacings ahead (5 before)
     "leblanc_full": ([], 9.394e-03, 2.369e-01),
 }
 extra, l1_meas, shock_meas = CASES[case]
