@@ -32,7 +32,8 @@ build, case = sys.argv[1], sys.argv[2]
 # dissipation in the diverging flow: 5.2e-3 without it, and 5.5e-3 = 1.1 dx at the committed dx 0.005) and
 # leblanc 0.129 -> 0.756 (eta = 1.35 at the reduced size, 0.25 at 1.2: the light gas's first particles at the
 # contact overheated and underdense over more of its coarse layer; at full size 0.097 -> 0.237, 12 light-gas
-# spacings, no single option giving it back: docs/results.md, issue 11; hence leblanc_full).
+# spacings, the shear contact's heat at the start-up: 0.110 with -csph_gas_shear 0, docs/results.md, issue 11;
+# hence leblanc_full).
 AXIS_L1, AXIS_SHOCK = 6.355e-01, 1.658e-03
 NOH_L1, NOH_SHOCK = 4.911e-01, 3.187e-03
 SEDOV_L1, SEDOV_SHOCK = 8.401e-02, 1.388e-02
