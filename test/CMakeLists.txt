@@ -55,7 +55,7 @@ add_test(NAME order_acoustic_wave COMMAND ${PY} ${SRC}/test/check_order.py $<TAR
 # fluid pairs' shear contact, eta = 1.35; docs/method-notes.md 7e): between dx = 0.0025 and 0.00125
 # L1(rho) 1.98e-3 -> 1.14e-3 planar (order 0.79), 1.76e-3 -> 1.05e-3 cylindrical (0.74),
 # docs/results.md. Bounds: the issue's order 0.6 and its 1.5e-3 (asked at 0.000625, where they measure
-# 7.3e-4 and 6.0e-4: too long for ctest)
+# 6.9e-4 and 6.0e-4, scripts/convergence: too long for ctest)
 foreach(case sod_planar sod_cylindrical)
   add_test(NAME order_${case} COMMAND ${PY} ${SRC}/test/check_order.py $<TARGET_FILE:csph_exe>
            ${CMAKE_BINARY_DIR}/test-output/order_${case} ${case} 0.0025,0.00125 0.6 1.5e-3)
@@ -127,7 +127,7 @@ endforeach()
 
 # density behind a strong shock (Noh, planar and cylindrical, at the committed dx = 0.005 and at
 # 0.0025): the mean over 0.3-0.8 of the shock position within 2 % of the exact 4 and 16. Measured
-# -0.26 % and -0.06 % (planar), -0.52 % and -0.28 % (cylindrical), docs/results.md; the talk's strain
+# -0.20 % and -0.09 % (planar), -0.40 % and -0.21 % (cylindrical), docs/results.md; the talk's strain
 # form without the volume relaxation (-csph_volume_relax 0) is 25 % short at every resolution.
 foreach(case noh_planar noh_cylindrical)
   add_test(NAME plateau_${case} COMMAND ${PY} ${SRC}/test/check_plateau.py $<TARGET_FILE:csph_exe> ${SRC}/cases/${case}.opts

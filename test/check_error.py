@@ -5,7 +5,7 @@ Bounds: L1 of density at the committed case resolution dx = 0.0025 (2 ranks), fo
 variant (MUSCL + correction, harmonic, cubic kernel, eta = 1.35, two-shock impedance, the talk's strain
 form with the volume relaxation, the fluid pairs' shear contact, dual energy; docs/method-notes.md 7e)
 and for the first-order scheme (-csph_reconstruction none -csph_correction none). With these defaults
-(2026-12-24) Sod converges: L1(rho) 3.71e-3, 1.99e-3, 1.15e-3, 7.3e-4 at dx 0.005 ... 0.000625 planar
+(2026-12-24) Sod converges: L1(rho) 3.68e-3, 1.98e-3, 1.14e-3, 6.89e-4 at dx 0.005 ... 0.000625 planar
 (ctest order_sod_*); before them (split strain, free slip, eta = 1.2) it stopped falling below
 dx = 0.0025 (2.49e-3 planar, 1.87e-3 cylindrical at the committed dx, first order 1.27e-2 and
 1.37e-2): the lattice's shear mode grew from round-off and mixed the contact (docs/method-notes.md

@@ -12,8 +12,8 @@ extern "C" {
 
 typedef struct CsphCellList CsphCellList;
 struct CsphCellList {
-  PetscReal lo[CSPH_DIM], size;
-  PetscInt  k0[CSPH_DIM], nc[CSPH_DIM]; /* lo = k0 size; a point's cell is floor(x/size) - k0 */
+  PetscReal size;
+  PetscInt  k0[CSPH_DIM], nc[CSPH_DIM]; /* cells k0 .. k0 + nc - 1 of the global grid of this size */
   PetscInt *start;                      /* ncell + 1 offsets into the sorted order */
   PetscInt *order;                      /* sorted position -> original index */
   PetscInt *cell;                       /* original index -> cell (work) */

@@ -3,7 +3,8 @@
 #include "walk.h"
 
 /* The cell coordinate of x along d: floor(x/size) - k0, a function of x alone, so a particle lies in
-   the same cell on every rank. (x - lo)/size with the rank's own lo = k0 size rounds differently for a
+   the same cell on every rank, and in k0 .. k0 + nc - 1 for x in the span the list was built over (floor is
+   monotone). (x - lo)/size with the rank's own corner lo = k0 size rounded differently for a
    particle on a cell face: Sod's lattice at eta = 1.35 has a column at 5 cells of 2.7 spacings, and
    its pairs were summed in an order that depended on the rank count.) */
 static inline PetscInt CellCoord(const CsphCellList *cl, PetscReal x, int d)
@@ -44,7 +45,6 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
                (double)nd, (double)size);
     cells *= (PetscInt64)nd;
     cl->k0[d] = (PetscInt)PetscFloorReal(lo[d] / size); /* anchored: the same cells on every rank */
-    cl->lo[d] = cl->k0[d] * size;
     cl->nc[d] = (PetscInt)nd;
     ncell *= cl->nc[d];
   }
@@ -64,7 +64,7 @@ PetscErrorCode CsphCellListBuild(CsphCellList *cl, PetscInt n, const PetscReal *
     PetscInt c = 0;
     for (int d = CSPH_DIM - 1; d >= 0; d--) {
       PetscInt k = CellCoord(cl, x[i * stride + d], d);
-      c          = c * cl->nc[d] + PetscMin(PetscMax(k, 0), cl->nc[d] - 1);
+      c          = c * cl->nc[d] + PetscMin(k, cl->nc[d] - 1);
     }
     cl->cell[i] = c;
     cl->start[c + 1]++;

@@ -338,7 +338,8 @@ static void OwnPair(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscR
   }
 }
 
-/* The sums of every owned record (sorted index k): s_k and whether it is interior */
+/* The sums of every owned record (sorted index k): s_k over the lattice's own sum s_L (1 on a lattice that tiles,
+   not the kernel's aliasing: +9.5e-4 at eta = 1.35) and whether it is interior */
 static PetscErrorCode OwnSums(CsphRHS *r, PetscReal *s, PetscBool *interior)
 {
   const PetscInt n = r->halo->nown;
@@ -354,6 +355,7 @@ static PetscErrorCode OwnSums(CsphRHS *r, PetscReal *s, PetscBool *interior)
     if (p->src >= n) continue;
     s[k]        = c.n[k] + p->V / p->r * CsphKernelW(&c.k, 0.0, p->h);
     interior[k] = (PetscBool)(PetscSqrtReal(CsphDot(&c.m1[k * CSPH_DIM], &c.m1[k * CSPH_DIM])) < 0.1 * s[k] * p->h);
+    s[k] /= r->sl;
   }
   PetscCall(PetscFree2(c.n, c.m1));
   PetscFunctionReturn(0);
@@ -375,7 +377,7 @@ static PetscErrorCode VolumeRelax(CsphRHS *r)
     /* fluids only: a solid's compression is small, and its stiff pressure would take the sum's own lattice
        error (the sand compaction's plateau pressure: -1.06 % with the sand relaxed, -0.84 % without) */
     if (p->src < r->halo->nown && in[k] && !r->ph->mats.strength[p->mat].ops.moduli)
-      r->acc[k].deps -= PetscLogReal(s[k] / r->sl) * p->Z / (p->rho * r->ph->volume_relax * p->h);
+      r->acc[k].deps -= PetscLogReal(s[k]) * p->Z / (p->rho * r->ph->volume_relax * p->h);
   }
   PetscCall(PetscFree2(s, in));
   PetscFunctionReturn(0);
@@ -463,9 +465,7 @@ PetscErrorCode CsphRHSOwnDensity(CsphRHS *r, const PetscReal *X, PetscReal *rho_
   for (PetscInt k = 0; k < r->rec.n; k++) {
     const CsphPart *p = &r->ps[k];
     if (p->src >= n) continue;
-    /* relative to the lattice's own sum s_L, as the volume relaxation: a lattice whose volumes tile
-       exactly reads its own density, not the kernel's aliasing (+9.5e-4 at eta = 1.35) */
-    rho_own[p->src]  = p->rho * s[k] / r->sl;
+    rho_own[p->src]  = p->rho * s[k];
     interior[p->src] = in[k];
   }
   PetscCall(PetscFree2(s, in));
