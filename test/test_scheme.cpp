@@ -602,3 +602,70 @@ TEST_CASE("a near-vacuum particle at the h cap does not drive its neighbours", "
       CsphSimDestroy(&sim);
     }
 }
+
+TEST_CASE("-csph_h_stretch: F follows a linear velocity field, h the lattice's largest stretch, momentum and energy "
+          "exact",
+          "[stretch]")
+{
+  // docs/method-notes.md 7f. The factor sigma_max / sqrt(det F): 2 for F = diag(4, 1), the golden ratio for a simple
+  // shear F = [[1, 1], [0, 1]] (C = F^T F has eigenvalues (3 +- sqrt 5)/2, det F = 1), 1 for a rotation.
+  const PetscReal D1[4] = {3, 0, 0, 0}, D2[4] = {0, 1, 0, 0}, c = std::cos(0.7), s = std::sin(0.7);
+  const PetscReal D3[4] = {c - 1, -s, s, c - 1};
+  CHECK(CsphStretchFactor(D1, 8.0) == Approx(2.0).epsilon(1e-14));
+  CHECK(CsphStretchFactor(D2, 8.0) == Approx(0.5 * (1 + std::sqrt(5.0))).epsilon(1e-14));
+  CHECK(CsphStretchFactor(D3, 8.0) == Approx(1.0).epsilon(1e-14));
+  CHECK(CsphStretchFactor(D1, 1.5) == 1.5); // the cap
+  // On the blob with U = G x and F = diag(4, 1) everywhere: the corrected gradient of a linear field is exact, so
+  // dF/dt = G F to round-off, and h = 2 eta sqrt(S) (below the cap 3)
+  const PetscReal G[2][2] = {{0.3, 0.1}, {-0.2, 0.05}};
+  CsphSim        *sim     = MakeSim(Blob("planar", "harmonic") + " -csph_h_stretch 3");
+  REQUIRE(sim);
+  const Slots S(sim);
+  const int   st = (int)sim->P.layout.stretch;
+  REQUIRE(st >= 0);
+  State x = GetState(sim);
+  for (PetscInt i = 0; i < x.n; i++) {
+    PetscReal *r = &x.x[i * S.bs];
+    for (int a = 0; a < 2; a++) r[S.ux + a] = G[a][0] * r[S.x] + G[a][1] * r[S.y];
+    for (int k = 0; k < 4; k++) r[st + k] = D1[k];
+  }
+  Redistribute(sim, x);
+  auto     f    = Rhs(sim);
+  double   emax = 0, hdev = 0;
+  PetscInt exact = 0;
+  for (PetscInt i = 0; i < NOwn(sim); i++) {
+    const CsphPart &p = Rec(sim, i);
+    const CsphGrad &g = sim->rhs.gu[i];
+    hdev              = std::max(hdev, std::fabs(p.h / (sim->ph.eta * sim->ph.geom->size(p.V, p.r)) - 2.0));
+    double gerr       = 0;
+    for (int a = 0; a < 2; a++)
+      for (int b = 0; b < 2; b++) {
+        gerr              = std::max(gerr, std::fabs(g.g[CSPH_Q_U + a][b] - G[a][b]));
+        const double want = g.g[CSPH_Q_U + a][0] * (D1[b] + (b == 0)) + g.g[CSPH_Q_U + a][1] * (D1[2 + b] + (b == 1));
+        emax              = std::max(emax, std::fabs(f[i * S.bs + st + 2 * a + b] - want));
+      }
+    exact += gerr < 1e-12;
+  }
+  INFO("largest error of dF/dt " << emax << ", of h / (eta sqrt S) - 2 " << hdev << "; exact gradients " << exact
+                                 << " of " << NOwn(sim));
+  CHECK(emax < 1e-15);           // dF/dt = (grad U) F with the pass's own gradient
+  CHECK(exact >= NOwn(sim) - 4); // ... exact for the linear field but at body 1's four corners (the clamp)
+  CHECK(hdev < 1e-14);
+  CsphSimDestroy(&sim);
+  // F different per particle (so is h): the pairs still exchange momentum and energy exactly
+  for (const char *variant : {" -csph_correction none", " -csph_correction kgc"}) {
+    double rel[3];
+    sim = MakeSim(Blob("planar", "harmonic") + variant + " -csph_h_stretch 3");
+    REQUIRE(sim);
+    Perturb(sim);
+    x = GetState(sim);
+    for (PetscInt i = 0; i < x.n; i++)
+      for (int k = 0; k < 4; k++) x.x[i * S.bs + st + k] = 0.6 * Hash(Id(sim, i), 4 + k);
+    Redistribute(sim, x);
+    Imbalance(sim, rel);
+    INFO(variant << ": x-momentum " << rel[0] << ", energy " << rel[2]);
+    CHECK(rel[0] < 1e-13); // as for the other conservative terms
+    CHECK(rel[2] < 1e-13);
+    CsphSimDestroy(&sim);
+  }
+}

@@ -32,8 +32,9 @@ typedef struct {
   const CsphMaterials   *mats;
   const CsphStateLayout *layout;
   PetscReal              eta, h_max, axis_zone, axis_blend;
-  PetscBool              cap_held; /* -csph_h_max_weight held */
-  PetscReal              t;        /* time of the state (a programmed burn's fraction depends on it) */
+  PetscBool              cap_held;  /* -csph_h_max_weight held */
+  PetscReal              h_stretch; /* -csph_h_stretch */
+  PetscReal              t;         /* time of the state (a programmed burn's fraction depends on it) */
 } CsphDeriveCtx;
 
 PETSC_EXTERN PetscErrorCode CsphViewReserve(CsphView *v, PetscInt n, PetscBool records);
@@ -55,8 +56,48 @@ PETSC_EXTERN void CsphDeriveBurn(const CsphMaterials *mats, PetscReal t, const P
 PETSC_EXTERN void CsphDeriveRecords(const CsphStateLayout *L, PetscInt n, const PetscReal *st, const CsphView *v,
                                     const PetscInt *mat, CsphPart *rec);
 PETSC_EXTERN void CsphDeriveMeasures(const CsphGeometry *geom, PetscInt n, const PetscReal *mass, CsphPart *rec);
-PETSC_EXTERN PetscReal CsphDeriveSmoothing(const CsphGeometry *geom, PetscReal eta, PetscReal h_max, PetscBool held,
-                                           PetscInt n, CsphPart *rec);
+/* -csph_h_stretch (docs/method-notes.md 7f): the factor sigma_max / det(F)^(1/dim) of the deformation gradient
+   F = I + D (D row major, the state's stretch block), the lattice's largest spacing over its mean, within [1, fmax] */
+static inline PetscReal CsphStretchFactor(const PetscReal *D, PetscReal fmax)
+{
+  PetscReal F[CSPH_DIM][CSPH_DIM], C[CSPH_DIM][CSPH_DIM], lmax, det;
+  for (int i = 0; i < CSPH_DIM; i++)
+    for (int j = 0; j < CSPH_DIM; j++) F[i][j] = D[i * CSPH_DIM + j] + (i == j);
+  for (int i = 0; i < CSPH_DIM; i++)
+    for (int j = 0; j < CSPH_DIM; j++) {
+      C[i][j] = 0.0;
+      for (int k = 0; k < CSPH_DIM; k++) C[i][j] += F[k][i] * F[k][j];
+    }
+#if CSPH_DIM == 2
+  det               = PetscAbsReal(F[0][0] * F[1][1] - F[0][1] * F[1][0]);
+  lmax              = 0.5 * (C[0][0] + C[1][1]) + PetscSqrtReal(0.25 * PetscSqr(C[0][0] - C[1][1]) + C[0][1] * C[0][1]);
+  const PetscReal f = PetscSqrtReal(lmax / det);
+#else
+  det = PetscAbsReal(F[0][0] * (F[1][1] * F[2][2] - F[1][2] * F[2][1]) -
+                     F[0][1] * (F[1][0] * F[2][2] - F[1][2] * F[2][0]) +
+                     F[0][2] * (F[1][0] * F[2][1] - F[1][1] * F[2][0]));
+  { /* largest eigenvalue of the symmetric C (the trigonometric form) */
+    const PetscReal p1 = C[0][1] * C[0][1] + C[0][2] * C[0][2] + C[1][2] * C[1][2],
+                    q  = (C[0][0] + C[1][1] + C[2][2]) / 3;
+    const PetscReal p2 = PetscSqr(C[0][0] - q) + PetscSqr(C[1][1] - q) + PetscSqr(C[2][2] - q) + 2 * p1;
+    const PetscReal p  = PetscSqrtReal(p2 / 6);
+    if (p <= 0) lmax = q;
+    else {
+      PetscReal B[3][3];
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) B[i][j] = (C[i][j] - (i == j) * q) / p;
+      const PetscReal r = 0.5 * (B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
+                                 B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
+                                 B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0]));
+      lmax              = q + 2 * p * PetscCosReal(PetscAcosReal(PetscMin(PetscMax(r, -1.0), 1.0)) / 3);
+    }
+  }
+  const PetscReal f = PetscSqrtReal(lmax) / PetscCbrtReal(det);
+#endif
+  return PetscIsInfOrNanReal(f) ? fmax : PetscMin(PetscMax(f, 1.0), fmax);
+}
+/* h of every record (the stretch factor of fluids from the state rows st when the layout has the block) */
+PETSC_EXTERN PetscReal CsphDeriveSmoothing(const CsphDeriveCtx *ctx, const PetscReal *st, PetscInt n, CsphPart *rec);
 /* Local index of the lowest-id inadmissible particle among the first n (-1: none): rho > 0,
    c^2 >= 0 (the EOS flags c = -1), inside the geometry (r > 0), a finite state */
 PETSC_EXTERN PetscInt CsphDeriveFirstInadmissible(const CsphStateLayout *L, PetscInt n, const PetscReal *st,

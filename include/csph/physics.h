@@ -29,6 +29,9 @@ PETSC_EXTERN const char *CsphAxisEnergyNames[];
    the volume its capped h holds, its rates scaled to match (held; docs/method-notes.md 17) */
 typedef enum { CSPH_CAP_OWN = 0, CSPH_CAP_HELD = 1 } CsphCapWeight;
 PETSC_EXTERN const char *CsphCapWeightNames[];
+/* -csph_contact_impedance: rho c of the reconstructed states or of the two particles */
+typedef enum { CSPH_CONTACT_Z_RECONSTRUCTED, CSPH_CONTACT_Z_OWN } CsphContactZ;
+PETSC_EXTERN const char *CsphContactZNames[];
 
 typedef struct {
   const CsphGeometry *geom;
@@ -43,6 +46,8 @@ typedef struct {
   CsphStrainForm      strain;
   PetscReal           gas_shear;    /* -csph_gas_shear: shear impedance of a fluid pair, a fraction of its Z */
   PetscReal           volume_relax; /* -csph_volume_relax: eps relaxes toward the tiling volume over this many h/c */
+  PetscInt            contact_z;    /* -csph_contact_impedance (CsphContactZ) */
+  PetscReal           h_stretch;    /* -csph_h_stretch: largest factor on h for a stretched fluid lattice (1: off) */
   CsphAxisEnergy      axis_energy;
   PetscReal           axis_background; /* < 0: the lowest pressure of the state, at least 0 */
   PetscReal           dual_eta;

@@ -11,6 +11,8 @@
 extern "C" {
 #endif
 
+#define CSPH_SL_N 33
+
 typedef struct {
   PetscLogEvent rhs, halo, derive, neigh, grad, pairs;
 } CsphRHSEvents;
@@ -43,9 +45,10 @@ typedef struct {
   CsphSolidAcc   *sacc;      /* ... accumulators in sorted order */
   CsphStressGrad *sgu, *sgs; /* ... stress gradients (MUSCL), unsorted and cell-sorted */
   CsphCellList    cl;
-  PetscReal       hmax; /* largest h of the evaluation, over all ranks */
-  PetscReal       pbg;  /* background pressure of the near-axis zone's axial force (-csph_axis_background) */
-  PetscReal       sl;   /* the square (cubic) lattice's own kernel sum at h = eta (-csph_volume_relax) */
+  PetscReal       hmax;           /* largest h of the evaluation, over all ranks */
+  PetscReal       pbg;            /* background pressure of the near-axis zone's axial force (-csph_axis_background) */
+  PetscReal       sl;             /* the square (cubic) lattice's own kernel sum at h = eta (-csph_volume_relax) */
+  PetscReal       slt[CSPH_SL_N]; /* -csph_h_stretch: that sum at h = eta f, f from 1 to the largest factor */
   /* step context set by the time loop: the state at the start of the step (for the halo-reach
      check) and the time of the stage */
   const PetscReal *x0;

@@ -46,6 +46,7 @@ typedef struct {
   PetscInt       plastic;         /* equivalent plastic strain: -1 if absent */
   PetscInt       eint;            /* tracked internal energy of the dual form: -1 if absent */
   PetscInt       crush;           /* compaction history log(rho_max/rho0) = max over time of -eps: -1 if absent */
+  PetscInt       stretch; /* -csph_h_stretch: the fluid's deformation gradient less I (dim x dim): -1 if absent */
   CsphEnergyForm energy;
   PetscReal      dual_eta; /* dual form: E - |U|^2/2 is used where it is >= dual_eta E */
   PetscInt       nblock;
@@ -57,6 +58,7 @@ typedef struct {
   PetscInt  stress; /* components of deviatoric stress (0: no strength anywhere) */
   PetscBool plastic;
   PetscBool compaction; /* some material's EOS remembers the largest density reached */
+  PetscBool stretch;    /* h follows the lattice's largest stretch (-csph_h_stretch) */
 } CsphStateNeeds;
 
 PETSC_EXTERN PetscErrorCode CsphStateLayoutSetUp(CsphStateLayout *L, CsphEnergyForm energy,

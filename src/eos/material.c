@@ -161,6 +161,7 @@ void CsphMaterialsStateNeeds(const CsphMaterials *ms, CsphStateNeeds *needs)
   needs->stress     = 0;
   needs->plastic    = PETSC_FALSE;
   needs->compaction = PETSC_FALSE;
+  needs->stretch    = PETSC_FALSE;
   for (PetscInt i = 0; i < ms->nmat; i++) {
     needs->stress     = PetscMax(needs->stress, ms->strength[i].ops.nstress);
     needs->plastic    = (PetscBool)(needs->plastic || ms->strength[i].ops.plastic);

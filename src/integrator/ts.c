@@ -177,8 +177,10 @@ PetscErrorCode CsphStepCheck(CsphIntegrator *ti, const CsphDeriveCtx *dctx, cons
   for (PetscInt i = 0; i < n; i++) {
     const CsphPart *p = &ti->view.rec[i];
     PetscReal       s = ti->view.c[i] + PetscSqrtReal(CsphDot(p->u, p->u));
-    if (s > 0 && p->h / s < lo) {
-      lo = p->h / s;
+    /* the h of the particle's mean spacing: a stretched lattice's (-csph_h_stretch) is larger, not its step */
+    const PetscReal h = PetscMin(p->h, dctx->eta * dctx->geom->size(p->V, p->r));
+    if (s > 0 && h / s < lo) {
+      lo = h / s;
       at = i;
     }
     /* a particle moving toward a wall or the axis meets its mirror ghost at twice its speed:

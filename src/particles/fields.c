@@ -33,6 +33,8 @@ const CsphField CsphFields[] = {
   {"stress", CSPH_NSYM, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_STATE, 0, CSPH_FIELD_F_SNAPSHOT, CSPH_PARITY_SYMTENSOR},
   {"plastic_strain", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_STATE, 0, CSPH_FIELD_F_SNAPSHOT, CSPH_PARITY_SCALAR},
   {"compaction", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_STATE, 0, CSPH_FIELD_F_SNAPSHOT, CSPH_PARITY_SCALAR},
+  {"stretch", CSPH_DIM *CSPH_DIM, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_STATE, 0, CSPH_FIELD_F_SNAPSHOT,
+   CSPH_PARITY_TENSOR},
   {"von_mises", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_VIEW, offsetof(CsphView, vm),
    CSPH_FIELD_F_SNAPSHOT | CSPH_FIELD_F_SOLID, CSPH_PARITY_SCALAR},
   {"temperature", 1, PETSC_REAL, CSPH_H5_DOUBLE, CSPH_AT_VIEW, offsetof(CsphView, T),
@@ -99,6 +101,7 @@ PetscErrorCode CsphStateLayoutSetUp(CsphStateLayout *L, CsphEnergyForm energy, c
   L->plastic  = -1;
   L->eint     = -1;
   L->crush    = -1;
+  L->stretch  = -1;
   L->dual_eta = 1e-3;
   AddBlock(L, "position", CSPH_DIM, CSPH_UNIT_LENGTH, CSPH_PARITY_VECTOR, &L->x);
   AddBlock(L, "velocity", CSPH_DIM, CSPH_UNIT_VELOCITY, CSPH_PARITY_VECTOR, &L->u);
@@ -112,6 +115,8 @@ PetscErrorCode CsphStateLayoutSetUp(CsphStateLayout *L, CsphEnergyForm energy, c
   }
   if (needs && needs->plastic) AddBlock(L, "plastic_strain", 1, CSPH_UNIT_STRAIN, CSPH_PARITY_SCALAR, &L->plastic);
   if (needs && needs->compaction) AddBlock(L, "compaction", 1, CSPH_UNIT_STRAIN, CSPH_PARITY_SCALAR, &L->crush);
+  if (needs && needs->stretch)
+    AddBlock(L, "stretch", CSPH_DIM * CSPH_DIM, CSPH_UNIT_STRAIN, CSPH_PARITY_TENSOR, &L->stretch);
   PetscFunctionReturn(0);
 }
 

@@ -129,13 +129,17 @@ void CsphDeriveMeasures(const CsphGeometry *geom, PetscInt n, const PetscReal *m
    particle's own V grows without bound while its kernel does not, and as a weight it made every neighbour's strain rate
    and gradient grow with it (a blast centre at the cap: the neighbours expanded to rho = 1e-37 in 70 us); the
    particle's own rates are scaled to match (CsphRHSEvaluate, docs/method-notes.md 17). */
-PetscReal CsphDeriveSmoothing(const CsphGeometry *geom, PetscReal eta, PetscReal h_max, PetscBool held, PetscInt n,
-                              CsphPart *rec)
+PetscReal CsphDeriveSmoothing(const CsphDeriveCtx *ctx, const PetscReal *st, PetscInt n, CsphPart *rec)
 {
-  PetscReal hmax = 0.0;
+  const CsphStateLayout *L     = ctx->layout;
+  const PetscReal        h_max = ctx->h_max;
+  const PetscBool        held = ctx->cap_held, stretch = (PetscBool)(L->stretch >= 0);
+  PetscReal              hmax = 0.0;
   for (PetscInt i = 0; i < n; i++) {
-    CsphPart       *p  = &rec[i];
-    const PetscReal hu = eta * geom->size(p->V, p->r);
+    CsphPart *p  = &rec[i];
+    PetscReal hu = ctx->eta * ctx->geom->size(p->V, p->r);
+    if (stretch && !ctx->mats->strength[p->mat].ops.moduli)
+      hu *= CsphStretchFactor(&st[i * L->bs + L->stretch], ctx->h_stretch);
     if (hu > h_max) {
       p->h = h_max;
       if (held) p->V *= PetscPowRealInt(h_max / hu, CSPH_DIM);
@@ -168,7 +172,7 @@ void CsphDerive(const CsphDeriveCtx *ctx, PetscInt n, PetscInt nown, const Petsc
   CsphDeriveStrength(ctx->mats, ctx->layout, st, v);
   CsphDeriveRecords(ctx->layout, n, st, v, k->mat, rec);
   CsphDeriveMeasures(ctx->geom, n, k->mass, rec);
-  *hmax = CsphDeriveSmoothing(ctx->geom, ctx->eta, ctx->h_max, ctx->cap_held, n, rec);
+  *hmax = CsphDeriveSmoothing(ctx, st, n, rec);
   CsphDeriveBurn(ctx->mats, ctx->t, k->tl, k->rho0, v, rec);
   ctx->geom->axis_weight(ctx->scheme, ctx->axis_zone, ctx->axis_blend, n, rec);
   *bad = CsphDeriveFirstInadmissible(ctx->layout, nown, st, v, rec, k->id);

@@ -5,6 +5,7 @@
 const char *CsphStrainNames[]     = {"contact", "split", NULL};
 const char *CsphAxisEnergyNames[] = {"blend", "exchange", NULL};
 const char *CsphCapWeightNames[]  = {"own", "held", NULL};
+const char *CsphContactZNames[]   = {"reconstructed", "own", NULL};
 
 PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
 {
@@ -104,6 +105,21 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
                       "the talk's)",
                       8.0, &ph->volume_relax, CSPH_RANGE(0.0, PETSC_MAX_REAL, PETSC_FALSE, PETSC_FALSE), NULL));
   }
+  ph->contact_z = CSPH_CONTACT_Z_RECONSTRUCTED;
+  PetscCall(
+    CsphOptionsChoice("-csph_contact_impedance",
+                      "Impedances of the MUSCL pair's contact problem: reconstructed (rho c at the reconstructed "
+                      "density) or own (the two particles' own rho c; docs/method-notes.md 7f)",
+                      CsphContactZNames, &ph->contact_z, NULL));
+  PetscCall(
+    CsphOptionsReal("-csph_h_stretch",
+                    "A fluid's h follows its lattice's largest spacing: h = eta sqrt(S) times sigma_max/sqrt(det F) "
+                    "of the deformation gradient F it integrates, at most this factor (1: off, h = eta sqrt(S); "
+                    "needs the gradient pass: docs/method-notes.md 7f)",
+                    1.0, &ph->h_stretch, CSPH_RANGE(1.0, 8.0, PETSC_TRUE, PETSC_TRUE), NULL));
+  CsphRequire(comm, ph->h_stretch == 1.0 || CsphPhysicsGradients(ph),
+              "-csph_h_stretch: %g needs the velocity gradient (-csph_reconstruction muscl or -csph_correction kgc)",
+              (double)ph->h_stretch);
   {
     PetscInt ae = CSPH_AXIS_ENERGY_EXCHANGE;
     PetscCall(CsphOptionsChoice("-csph_axis_energy",
@@ -141,6 +157,7 @@ void CsphPhysicsDeriveCtx(const CsphPhysics *ph, const CsphStateLayout *L, CsphD
   ctx->eta        = ph->eta;
   ctx->h_max      = ph->h_max;
   ctx->cap_held   = (PetscBool)(ph->cap_weight == CSPH_CAP_HELD);
+  ctx->h_stretch  = ph->h_stretch;
   ctx->axis_zone  = ph->axis_zone;
   ctx->axis_blend = ph->axis_blend;
   ctx->t          = 0.0;

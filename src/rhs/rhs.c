@@ -46,6 +46,8 @@ PetscErrorCode CsphRHSCreate(MPI_Comm comm, const CsphPhysics *ph, const CsphDom
   r->halo = halo;
   r->ev   = ev;
   r->sl   = LatticeSum(&ph->kernel, ph->eta);
+  for (int q = 0; q < CSPH_SL_N && ph->h_stretch > 1.0; q++)
+    r->slt[q] = LatticeSum(&ph->kernel, ph->eta * (1.0 + (ph->h_stretch - 1.0) * q / (CSPH_SL_N - 1)));
   PetscFunctionReturn(0);
 }
 
@@ -310,6 +312,23 @@ static void StressRates(CsphRHS *r, const PetscReal *X, PetscReal *F)
   }
 }
 
+/* -csph_h_stretch: the deformation gradient F = I + D follows the corrected velocity gradient, dF/dt = (grad U) F
+   (in the r-z plane for tori: the lattice's own spacings; the hoop stretch is not a spacing) */
+static void StretchRates(CsphRHS *r, const PetscReal *X, PetscReal *F)
+{
+  const CsphStateLayout *L = r->L;
+  for (PetscInt i = 0; i < r->halo->nown; i++) {
+    const PetscReal *D  = &X[i * L->bs + L->stretch];
+    PetscReal       *dD = &F[i * L->bs + L->stretch];
+    for (int a = 0; a < CSPH_DIM; a++)
+      for (int b = 0; b < CSPH_DIM; b++) {
+        PetscReal s = 0.0;
+        for (int c = 0; c < CSPH_DIM; c++) s += r->gu[i].g[CSPH_Q_U + a][c] * (D[c * CSPH_DIM + b] + (c == b));
+        dD[a * CSPH_DIM + b] = s;
+      }
+  }
+}
+
 /* How far the evolved density is from the density of the particles' own volume: the kernel sum
    s_a = sum_b S_b W_ab over the particles within the support (itself included, with h_a), S_b =
    V_b / r_b the cross-section (tori) or volume (Cartesian) the evolved density gives particle b.
@@ -338,6 +357,16 @@ static void OwnPair(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscR
   }
 }
 
+/* -csph_h_stretch: the lattice's own sum at the particle's h / (eta size), interpolated in the table (the square
+   lattice at that h: a stretched lattice whose largest spacing h covers sums as the square one does at the same h) */
+static PetscReal StretchedLatticeSum(const CsphRHS *r, const CsphPart *p)
+{
+  const PetscReal f = p->h / (r->ph->eta * r->ph->geom->size(p->V, p->r));
+  const PetscReal x = PetscMin(PetscMax((f - 1.0) / (r->ph->h_stretch - 1.0), 0.0), 1.0) * (CSPH_SL_N - 1);
+  const int       q = PetscMin((int)x, CSPH_SL_N - 2);
+  return r->slt[q] + (x - q) * (r->slt[q + 1] - r->slt[q]);
+}
+
 /* The sums of every owned record (sorted index k): s_k over the lattice's own sum s_L (1 on a lattice that tiles,
    not the kernel's aliasing: +9.5e-4 at eta = 1.35) and whether it is interior */
 static PetscErrorCode OwnSums(CsphRHS *r, PetscReal *s, PetscBool *interior)
@@ -355,7 +384,7 @@ static PetscErrorCode OwnSums(CsphRHS *r, PetscReal *s, PetscBool *interior)
     if (p->src >= n) continue;
     s[k]        = c.n[k] + p->V / p->r * CsphKernelW(&c.k, 0.0, p->h);
     interior[k] = (PetscBool)(PetscSqrtReal(CsphDot(&c.m1[k * CSPH_DIM], &c.m1[k * CSPH_DIM])) < 0.1 * s[k] * p->h);
-    s[k] /= r->sl;
+    s[k] /= r->ph->h_stretch > 1.0 ? StretchedLatticeSum(r, p) : r->sl;
   }
   PetscCall(PetscFree2(c.n, c.m1));
   PetscFunctionReturn(0);
@@ -414,6 +443,7 @@ PetscErrorCode CsphRHSEvaluate(CsphRHS *r, const PetscReal *X, PetscReal *F)
     for (PetscInt c = L->E + 1; c < L->bs; c++) f[c] = 0.0; /* optional blocks: their physics adds to them */
   }
   if (L->nstress > 0) StressRates(r, X, F);
+  if (L->stretch >= 0) StretchRates(r, X, F);
   {
     const CsphSourceCtx sctx = {&ph->scheme, L, (PetscBool)(ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE), X};
     ph->geom->sources(&sctx, n, r->rec.p, F);

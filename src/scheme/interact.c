@@ -27,6 +27,7 @@ typedef struct {
   PetscInt              nreal;    /* owned + halo records; mirror ghosts follow */
   PetscBool             split;    /* -csph_strain split */
   PetscReal             gshear;   /* -csph_gas_shear */
+  PetscBool             ownz;     /* -csph_contact_impedance own */
   PetscBool             exchange; /* -csph_axis_energy exchange: the scheme's own factor in the zone's energy terms */
   PetscReal             pbg;      /* ... and the background pressure of the zone's axial force */
   const PetscReal      *rho0;     /* reference densities of the owned + halo records */
@@ -260,18 +261,27 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, const PetscReal dx[CSP
   }
 }
 
-/* Contact solution of the states ql, qr (rho, P, U) projected on n. */
+/* Contact solution of the states ql, qr (rho, P, U) projected on n. The impedances: -csph_contact_impedance
+   reconstructed takes rho c of the reconstructed density, own the particles' own rho c and rho (docs/method-notes.md
+   7f: across LeBlanc's contact MUSCL takes the light side's density 400-fold toward the heavy side's, and the light
+   particle's contact problem became stiffer than the time step, which launched its shock at twice its speed). */
 static inline void Contact(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, const PetscReal *ql,
                            const PetscReal *qr, const PetscReal n[CSPH_DIM], CsphContactState *l, CsphContactState *r,
                            PetscReal *Ps, PetscReal *Us)
 {
   l->P = ql[CSPH_Q_P];
   l->U = CsphDot(&ql[CSPH_Q_U], n);
-  l->Z = ql[CSPH_Q_RHO] * a->Z / a->rho;
   r->P = qr[CSPH_Q_P];
   r->U = CsphDot(&qr[CSPH_Q_U], n);
-  r->Z = qr[CSPH_Q_RHO] * b->Z / b->rho;
-  Solve(ctx, a, b, ql[CSPH_Q_RHO], qr[CSPH_Q_RHO], l, r, Ps, Us);
+  if (ctx->ownz) {
+    l->Z = a->Z;
+    r->Z = b->Z;
+    Solve(ctx, a, b, a->rho, b->rho, l, r, Ps, Us);
+  } else {
+    l->Z = ql[CSPH_Q_RHO] * a->Z / a->rho;
+    r->Z = qr[CSPH_Q_RHO] * b->Z / b->rho;
+    Solve(ctx, a, b, ql[CSPH_Q_RHO], qr[CSPH_Q_RHO], l, r, Ps, Us);
+  }
 }
 
 /* The slope limiter: the built-in ones inline, others through the table */
@@ -569,6 +579,7 @@ PetscErrorCode CsphRHSPairs(CsphRHS *r)
   ctx.nreal    = r->rec.nown + r->rec.nhalo;
   ctx.split    = (PetscBool)(ph->strain == CSPH_STRAIN_SPLIT);
   ctx.gshear   = ph->gas_shear;
+  ctx.ownz     = (PetscBool)(ph->contact_z == CSPH_CONTACT_Z_OWN);
   ctx.exchange = (PetscBool)(ph->scheme.conservative && ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE);
   ctx.pbg      = r->pbg;
   ctx.rho0     = r->k.rho0;

@@ -92,6 +92,7 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   PetscCall(CsphPartitionSetFromOptions(sim->comm, &sim->part));
   /* the state carries what the scene's materials need: a gas run has no stress slots */
   CsphMaterialsStateNeeds(&sim->ph.mats, &needs);
+  needs.stretch = (PetscBool)(sim->ph.h_stretch > 1.0);
   PetscCall(CsphStateLayoutSetUp(&L, sim->ph.energy, &needs));
   L.dual_eta    = sim->ph.dual_eta;
   sim->P.layout = L;
