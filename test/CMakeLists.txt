@@ -111,7 +111,9 @@ set_tests_properties(bad_input help_lists_options PROPERTIES ENVIRONMENT "${MPIR
 # checkpoint / restart: bit-identical continuation on the same and on another rank count
 add_test(NAME restart_sod_planar COMMAND ${SRC}/test/check_restart.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts ${CMAKE_BINARY_DIR}/test-output/restart 0.2 0 -csph_reconstruction none -csph_correction none)
 add_test(NAME restart_rk3bs_basic COMMAND ${SRC}/test/check_restart.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_cylindrical.opts ${CMAKE_BINARY_DIR}/test-output/restart_rk 0.04 1e-9 -ts_type rk -ts_rk_type 3bs -ts_adapt_type basic)
-set_tests_properties(restart_sod_planar restart_rk3bs_basic PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+# ... and with the deformation-gradient block of -csph_h_stretch (docs/method-notes.md 7f): 2 and 3 ranks bit-identical
+add_test(NAME restart_stretch COMMAND ${SRC}/test/check_restart.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts ${CMAKE_BINARY_DIR}/test-output/restart_stretch 0.1 0 -csph_dx 0.005 -csph_h_stretch 2)
+set_tests_properties(restart_sod_planar restart_rk3bs_basic restart_stretch PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
 
 # kill -9 while a checkpoint is written, restart: diagnostics well formed, final state bit-identical
 add_test(NAME fault_kill9 COMMAND ${PY} ${SRC}/test/check_fault.py $<TARGET_FILE:csph_exe> ${SRC}/cases/sod_planar.opts ${CMAKE_BINARY_DIR}/test-output/fault)
