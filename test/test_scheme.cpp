@@ -616,7 +616,8 @@ TEST_CASE("-csph_h_stretch: F follows a linear velocity field, h the lattice's l
   CHECK(CsphStretchFactor(D3, 8.0) == Approx(1.0).epsilon(1e-14));
   CHECK(CsphStretchFactor(D1, 1.5) == 1.5); // the cap
   // On the blob with U = G x and F = diag(4, 1) everywhere: the corrected gradient of a linear field is exact, so
-  // dF/dt = G F to round-off, and h = 2 eta sqrt(S) (below the cap 3)
+  // dF/dt = G F to round-off, and h = eta sqrt(S) 2 kappa / (2 eta) (CsphStretchH: the long spacing 2 sqrt(S)
+  // within 2h/kappa; below the cap 3)
   const PetscReal G[2][2] = {{0.3, 0.1}, {-0.2, 0.05}};
   CsphSim        *sim     = MakeSim(Blob("planar", "harmonic") + " -csph_h_stretch 3");
   REQUIRE(sim);
@@ -636,7 +637,8 @@ TEST_CASE("-csph_h_stretch: F follows a linear velocity field, h the lattice's l
   for (PetscInt i = 0; i < NOwn(sim); i++) {
     const CsphPart &p = Rec(sim, i);
     const CsphGrad &g = sim->rhs.gu[i];
-    hdev              = std::max(hdev, std::fabs(p.h / (sim->ph.eta * sim->ph.geom->size(p.V, p.r)) - 2.0));
+    hdev              = std::max(hdev, std::fabs(p.h / (sim->ph.eta * sim->ph.geom->size(p.V, p.r)) -
+                                                 2.0 * CSPH_STRETCH_KAPPA / (2.0 * sim->ph.eta)));
     double gerr       = 0;
     for (int a = 0; a < 2; a++)
       for (int b = 0; b < 2; b++) {
@@ -646,11 +648,16 @@ TEST_CASE("-csph_h_stretch: F follows a linear velocity field, h the lattice's l
       }
     exact += gerr < 1e-12;
   }
-  INFO("largest error of dF/dt " << emax << ", of h / (eta sqrt S) - 2 " << hdev << "; exact gradients " << exact
-                                 << " of " << NOwn(sim));
+  INFO("largest error of dF/dt " << emax << ", of h / (eta sqrt S) against 2 kappa / (2 eta) " << hdev
+                                 << "; exact gradients " << exact << " of " << NOwn(sim));
   CHECK(emax < 1e-15);           // dF/dt = (grad U) F with the pass's own gradient
   CHECK(exact >= NOwn(sim) - 4); // ... exact for the linear field but at body 1's four corners (the clamp)
   CHECK(hdev < 1e-14);
+  CHECK(std::fabs(CsphStretchH(D1, 1.35, 3.0) - 2.0 * 1.76 / 2.7) < 1e-15); // 1.30: above the isotropic h
+  {
+    const PetscReal D4[4] = {1.25, 0, 0, 0}; // F = diag(2.25, 1), f = 1.5: within the isotropic h's reach (Sod's)
+    CHECK(CsphStretchH(D4, 1.35, 3.0) == 1.0);
+  }
   CsphSimDestroy(&sim);
   // F different per particle (so is h): the pairs still exchange momentum and energy exactly
   for (const char *variant : {" -csph_correction none", " -csph_correction kgc"}) {

@@ -96,6 +96,15 @@ static inline PetscReal CsphStretchFactor(const PetscReal *D, PetscReal fmax)
 #endif
   return PetscIsInfOrNanReal(f) ? fmax : PetscMin(PetscMax(f, 1.0), fmax);
 }
+/* The factor on eta sqrt(S) of -csph_h_stretch: the kernel must reach the long spacing sqrt(S) f within 2h/kappa, so
+   h = max(eta sqrt(S), kappa sqrt(S) f / 2), at most fmax eta sqrt(S). kappa = 1.76: at eta = 1.35 the square
+   lattice's kernel sum stays within 0.1 % of its own up to a strain of 2.35 (docs/method-notes.md 7e, the table),
+   f = 1.53 = 2 eta / kappa, where the isotropic h still suffices (Sod's lattices are left alone) */
+#define CSPH_STRETCH_KAPPA 1.76
+static inline PetscReal CsphStretchH(const PetscReal *D, PetscReal eta, PetscReal fmax)
+{
+  return PetscMin(PetscMax(1.0, CsphStretchFactor(D, PETSC_MAX_REAL) * CSPH_STRETCH_KAPPA / (2.0 * eta)), fmax);
+}
 /* h of every record (the stretch factor of fluids from the state rows st when the layout has the block) */
 PETSC_EXTERN PetscReal CsphDeriveSmoothing(const CsphDeriveCtx *ctx, const PetscReal *st, PetscInt n, CsphPart *rec);
 /* Local index of the lowest-id inadmissible particle among the first n (-1: none): rho > 0,

@@ -139,7 +139,7 @@ PetscReal CsphDeriveSmoothing(const CsphDeriveCtx *ctx, const PetscReal *st, Pet
     CsphPart *p  = &rec[i];
     PetscReal hu = ctx->eta * ctx->geom->size(p->V, p->r);
     if (stretch && !ctx->mats->strength[p->mat].ops.moduli)
-      hu *= CsphStretchFactor(&st[i * L->bs + L->stretch], ctx->h_stretch);
+      hu *= CsphStretchH(&st[i * L->bs + L->stretch], ctx->eta, ctx->h_stretch);
     if (hu > h_max) {
       p->h = h_max;
       if (held) p->V *= PetscPowRealInt(h_max / hu, CSPH_DIM);
