@@ -113,9 +113,9 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
                       CsphContactZNames, &ph->contact_z, NULL));
   PetscCall(
     CsphOptionsReal("-csph_h_stretch",
-                    "A fluid's h follows its lattice's largest spacing: h = eta sqrt(S) times sigma_max/sqrt(det F) "
-                    "of the deformation gradient F it integrates, at most this factor (1: off, h = eta sqrt(S); "
-                    "needs the gradient pass: docs/method-notes.md 7f)",
+                    "A fluid's h reaches its lattice's long spacing sqrt(S) f (f = sigma_max/sqrt(det F) of the "
+                    "deformation gradient F it integrates) within 2h/1.76: h = max(eta sqrt(S), 0.88 sqrt(S) f), at "
+                    "most this factor times eta sqrt(S) (1: off; needs the gradient pass: docs/method-notes.md 7f)",
                     1.0, &ph->h_stretch, CSPH_RANGE(1.0, 8.0, PETSC_TRUE, PETSC_TRUE), NULL));
   CsphRequire(comm, ph->h_stretch == 1.0 || CsphPhysicsGradients(ph),
               "-csph_h_stretch: %g needs the velocity gradient (-csph_reconstruction muscl or -csph_correction kgc)",
