@@ -225,7 +225,7 @@ TEST_CASE("3-D: the stretch factor of -csph_h_stretch", "[units][stretch]")
   // sigma_max / det(F)^(1/3): 4^(2/3) for F = diag(4, 1, 1), the golden ratio for a simple shear, 1 for a rotation
   const PetscReal D1[9] = {3, 0, 0, 0, 0, 0, 0, 0, 0}, D2[9] = {0, 1, 0, 0, 0, 0, 0, 0, 0};
   const PetscReal c = std::cos(0.7), s = std::sin(0.7), D3[9] = {c - 1, -s, 0, s, c - 1, 0, 0, 0, 0};
-  CHECK(CsphStretchFactor(D1, 8.0) == Approx(std::pow(4.0, 2.0 / 3.0)).epsilon(1e-13));
-  CHECK(CsphStretchFactor(D2, 8.0) == Approx(0.5 * (1 + std::sqrt(5.0))).epsilon(1e-13));
-  CHECK(CsphStretchFactor(D3, 8.0) == Approx(1.0).epsilon(1e-13));
+  CHECK(CsphStretchFactor(D1) == Approx(std::pow(4.0, 2.0 / 3.0)).epsilon(1e-13));
+  CHECK(CsphStretchFactor(D2) == Approx(0.5 * (1 + std::sqrt(5.0))).epsilon(1e-13));
+  CHECK(CsphStretchFactor(D3) == Approx(1.0).epsilon(1e-13));
 }

@@ -611,10 +611,10 @@ TEST_CASE("-csph_h_stretch: F follows a linear velocity field, h the lattice's l
   // shear F = [[1, 1], [0, 1]] (C = F^T F has eigenvalues (3 +- sqrt 5)/2, det F = 1), 1 for a rotation.
   const PetscReal D1[4] = {3, 0, 0, 0}, D2[4] = {0, 1, 0, 0}, c = std::cos(0.7), s = std::sin(0.7);
   const PetscReal D3[4] = {c - 1, -s, s, c - 1};
-  CHECK(CsphStretchFactor(D1, 8.0) == Approx(2.0).epsilon(1e-14));
-  CHECK(CsphStretchFactor(D2, 8.0) == Approx(0.5 * (1 + std::sqrt(5.0))).epsilon(1e-14));
-  CHECK(CsphStretchFactor(D3, 8.0) == Approx(1.0).epsilon(1e-14));
-  CHECK(CsphStretchFactor(D1, 1.5) == 1.5); // the cap
+  CHECK(CsphStretchFactor(D1) == Approx(2.0).epsilon(1e-14));
+  CHECK(CsphStretchFactor(D2) == Approx(0.5 * (1 + std::sqrt(5.0))).epsilon(1e-14));
+  CHECK(CsphStretchFactor(D3) == Approx(1.0).epsilon(1e-14));
+  CHECK(CsphStretchH(D1, 1.35, 1.2) == 1.2); // the cap
   // On the blob with U = G x and F = diag(4, 1) everywhere: the corrected gradient of a linear field is exact, so
   // dF/dt = G F to round-off, and h = eta sqrt(S) 2 kappa / (2 eta) (CsphStretchH: the long spacing 2 sqrt(S)
   // within 2h/kappa; below the cap 3)

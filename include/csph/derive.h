@@ -57,54 +57,14 @@ PETSC_EXTERN void CsphDeriveRecords(const CsphStateLayout *L, PetscInt n, const 
                                     const PetscInt *mat, CsphPart *rec);
 PETSC_EXTERN void CsphDeriveMeasures(const CsphGeometry *geom, PetscInt n, const PetscReal *mass, CsphPart *rec);
 /* -csph_h_stretch (docs/method-notes.md 7f): the factor sigma_max / det(F)^(1/dim) of the deformation gradient
-   F = I + D (D row major, the state's stretch block), the lattice's largest spacing over its mean, within [1, fmax] */
-static inline PetscReal CsphStretchFactor(const PetscReal *D, PetscReal fmax)
-{
-  PetscReal F[CSPH_DIM][CSPH_DIM], C[CSPH_DIM][CSPH_DIM], lmax, det;
-  for (int i = 0; i < CSPH_DIM; i++)
-    for (int j = 0; j < CSPH_DIM; j++) F[i][j] = D[i * CSPH_DIM + j] + (i == j);
-  for (int i = 0; i < CSPH_DIM; i++)
-    for (int j = 0; j < CSPH_DIM; j++) {
-      C[i][j] = 0.0;
-      for (int k = 0; k < CSPH_DIM; k++) C[i][j] += F[k][i] * F[k][j];
-    }
-#if CSPH_DIM == 2
-  det               = PetscAbsReal(F[0][0] * F[1][1] - F[0][1] * F[1][0]);
-  lmax              = 0.5 * (C[0][0] + C[1][1]) + PetscSqrtReal(0.25 * PetscSqr(C[0][0] - C[1][1]) + C[0][1] * C[0][1]);
-  const PetscReal f = PetscSqrtReal(lmax / det);
-#else
-  det = PetscAbsReal(F[0][0] * (F[1][1] * F[2][2] - F[1][2] * F[2][1]) -
-                     F[0][1] * (F[1][0] * F[2][2] - F[1][2] * F[2][0]) +
-                     F[0][2] * (F[1][0] * F[2][1] - F[1][1] * F[2][0]));
-  { /* largest eigenvalue of the symmetric C (the trigonometric form) */
-    const PetscReal p1 = C[0][1] * C[0][1] + C[0][2] * C[0][2] + C[1][2] * C[1][2],
-                    q  = (C[0][0] + C[1][1] + C[2][2]) / 3;
-    const PetscReal p2 = PetscSqr(C[0][0] - q) + PetscSqr(C[1][1] - q) + PetscSqr(C[2][2] - q) + 2 * p1;
-    const PetscReal p  = PetscSqrtReal(p2 / 6);
-    if (p <= 0) lmax = q;
-    else {
-      PetscReal B[3][3];
-      for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) B[i][j] = (C[i][j] - (i == j) * q) / p;
-      const PetscReal r = 0.5 * (B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
-                                 B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
-                                 B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0]));
-      lmax              = q + 2 * p * PetscCosReal(PetscAcosReal(PetscMin(PetscMax(r, -1.0), 1.0)) / 3);
-    }
-  }
-  const PetscReal f = PetscSqrtReal(lmax) / PetscCbrtReal(det);
-#endif
-  return PetscIsInfOrNanReal(f) ? fmax : PetscMin(PetscMax(f, 1.0), fmax);
-}
+   F = I + D (D row major, the state's stretch block), the lattice's largest spacing over its mean (>= 1) */
+PETSC_EXTERN PetscReal CsphStretchFactor(const PetscReal *D);
 /* The factor on eta sqrt(S) of -csph_h_stretch: the kernel must reach the long spacing sqrt(S) f within 2h/kappa, so
    h = max(eta sqrt(S), kappa sqrt(S) f / 2), at most fmax eta sqrt(S). kappa = 1.76: at eta = 1.35 the square
    lattice's kernel sum stays within 0.1 % of its own up to a strain of 2.35 (docs/method-notes.md 7e, the table),
    f = 1.53 = 2 eta / kappa, where the isotropic h still suffices (Sod's lattices are left alone) */
 #define CSPH_STRETCH_KAPPA 1.76
-static inline PetscReal CsphStretchH(const PetscReal *D, PetscReal eta, PetscReal fmax)
-{
-  return PetscMin(PetscMax(1.0, CsphStretchFactor(D, PETSC_MAX_REAL) * CSPH_STRETCH_KAPPA / (2.0 * eta)), fmax);
-}
+PETSC_EXTERN PetscReal CsphStretchH(const PetscReal *D, PetscReal eta, PetscReal fmax);
 /* h of every record (the stretch factor of fluids from the state rows st when the layout has the block) */
 PETSC_EXTERN PetscReal CsphDeriveSmoothing(const CsphDeriveCtx *ctx, const PetscReal *st, PetscInt n, CsphPart *rec);
 /* Local index of the lowest-id inadmissible particle among the first n (-1: none): rho > 0,

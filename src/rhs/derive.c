@@ -123,6 +123,50 @@ void CsphDeriveMeasures(const CsphGeometry *geom, PetscInt n, const PetscReal *m
   }
 }
 
+/* The stretch of -csph_h_stretch (include/csph/derive.h) */
+PetscReal CsphStretchFactor(const PetscReal *D)
+{
+  PetscReal F[CSPH_DIM][CSPH_DIM], C[CSPH_DIM][CSPH_DIM], lmax, det;
+  for (int i = 0; i < CSPH_DIM; i++)
+    for (int j = 0; j < CSPH_DIM; j++) F[i][j] = D[i * CSPH_DIM + j] + (i == j);
+  for (int i = 0; i < CSPH_DIM; i++)
+    for (int j = 0; j < CSPH_DIM; j++) {
+      C[i][j] = 0.0;
+      for (int k = 0; k < CSPH_DIM; k++) C[i][j] += F[k][i] * F[k][j];
+    }
+#if CSPH_DIM == 2
+  det               = PetscAbsReal(F[0][0] * F[1][1] - F[0][1] * F[1][0]);
+  lmax              = 0.5 * (C[0][0] + C[1][1]) + PetscSqrtReal(0.25 * PetscSqr(C[0][0] - C[1][1]) + C[0][1] * C[0][1]);
+  const PetscReal f = PetscSqrtReal(lmax / det);
+#else
+  det = PetscAbsReal(F[0][0] * (F[1][1] * F[2][2] - F[1][2] * F[2][1]) -
+                     F[0][1] * (F[1][0] * F[2][2] - F[1][2] * F[2][0]) +
+                     F[0][2] * (F[1][0] * F[2][1] - F[1][1] * F[2][0]));
+  { /* largest eigenvalue of the symmetric C (the trigonometric form) */
+    const PetscReal p1 = C[0][1] * C[0][1] + C[0][2] * C[0][2] + C[1][2] * C[1][2],
+                    q  = (C[0][0] + C[1][1] + C[2][2]) / 3;
+    const PetscReal p2 = PetscSqr(C[0][0] - q) + PetscSqr(C[1][1] - q) + PetscSqr(C[2][2] - q) + 2 * p1;
+    const PetscReal p  = PetscSqrtReal(p2 / 6);
+    if (p <= 0) lmax = q;
+    else {
+      PetscReal B[3][3];
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) B[i][j] = (C[i][j] - (i == j) * q) / p;
+      const PetscReal r = 0.5 * (B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
+                                 B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
+                                 B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0]));
+      lmax              = q + 2 * p * PetscCosReal(PetscAcosReal(PetscMin(PetscMax(r, -1.0), 1.0)) / 3);
+    }
+  }
+  const PetscReal f = PetscSqrtReal(lmax) / PetscCbrtReal(det);
+#endif
+  return PetscIsInfOrNanReal(f) ? PETSC_MAX_REAL : PetscMax(f, 1.0); /* a degenerate F: as stretched as can be */
+}
+PetscReal CsphStretchH(const PetscReal *D, PetscReal eta, PetscReal fmax)
+{
+  return PetscMin(PetscMax(1.0, CsphStretchFactor(D) * CSPH_STRETCH_KAPPA / (2.0 * eta)), fmax);
+}
+
 /* h = min(eta size(V, r), h_max) (2-D: size = sqrt of the cross-section); returns the largest.
    With held (-csph_h_max_weight) a particle whose h the cap holds keeps as V, its weight in every
    kernel sum, the volume that h can hold: V (h_max/h_u)^D, h_u = eta size(V, r) and size being V^(1/D). A near-vacuum
