@@ -191,8 +191,9 @@ add_test(NAME compaction COMMAND ${PY} ${SRC}/test/check_compaction.py $<TARGET_
 
 # a short free-air blast (issue 15): 1 kg TNT in r-z reduced to 1.2 m, one gauge at Z = 1 on the 45-degree
 # ray; the run must finish (it failed at 1.03 ms before the near-axis fixes of docs/method-notes.md 16)
-# and the gauge report arrival, peak and impulse. Peak measured -49.5 % against Kingery-Bulmash at this
-# size (2.8 particles per charge radius; the issue's 15 % is scripts/blast's goal at finer sizes): the
+# and the gauge report arrival, peak and impulse. Peak measured -40.0 % against Kingery-Bulmash at this
+# size with the defaults of 2026-12-24 (-49.5 % before them; 2.8 particles per charge radius; the issue's
+# 15 % is scripts/blast's goal at finer sizes): the
 # 50 % bound guards the magnitude, not that goal (-42 ... -50 % with dx changed by 1.3 %: the sampled peak of a
 # front three spacings wide)
 add_test(NAME blast_gauge COMMAND ${PY} ${SRC}/test/check_blast.py $<TARGET_FILE:csph_exe>

@@ -4,9 +4,9 @@ exactly one line "csph: error: ..." on stderr that names the option (no PETSc tr
 else), and must leave a prepared earlier output folder byte-for-byte unchanged. Rows: every
 numeric option of the sod_planar case with 0, a negative value, nan, inf, a non-number and a bare
 flag (where that value is invalid), malformed lists, names and paths, files, restarts from the
-wrong checkpoint, and the defects listed in issue 9. Then three behaviours that are not errors:
+wrong checkpoint, and the defects listed in issue 9. Then four behaviours that are not errors:
 a run in the prepared folder deletes only csph's own snapshots; one particle on two ranks is not
-repartitioned every step; a restart drops the snapshot of a failed run.
+repartitioned every step; a restart drops the snapshot of a failed run; -csph_h_stretch 1 (off) is accepted.
 Usage: check_bad_input.py CSPH_EXE SRC_DIR OUT_DIR"""
 import glob
 import hashlib
@@ -83,6 +83,8 @@ for opt in ["-csph_shock_s", "-csph_progress", "-csph_output_dt", "-csph_checkpo
 numeric("-csph_body1_cut", valid=("zero",))  # cutting body 0 out of body 1 is valid
 numeric("-csph_dual_eta", valid=("zero",))  # 0: E - U^2/2 wherever it is not negative
 numeric("-csph_step_retries", valid=("zero",))  # 0: a failed step fails the run at once
+numeric("-csph_h_stretch")  # 1 (off) to 8
+rows.append((["-csph_h_stretch", "8.5"], "-csph_h_stretch", 1, True))
 # the zone's background pressure: >= 0 a value, -1 the lowest pressure of the state; below -1, nan, inf, words refused
 rows += [(["-csph_axis_background", v] if v is not None else ["-csph_axis_background"], "-csph_axis_background", 1, True)
          for v in ("-2", "nan", "inf", "abc", None)]
@@ -239,4 +241,8 @@ rs = run(["-options_file", case, "-csph_dx", "0.5", "-csph_domain", "0,1,0,1", "
 rep = json.load(open(os.path.join(one, "run.json")))["repartitions"] if rs.returncode == 0 else -1
 good18 = rs.returncode == 0 and rep == 0
 print(f"{'ok  ' if good18 else 'FAIL'} one particle on 2 ranks: {rep} repartitions (rc {rs.returncode}) {rs.stderr[-300:] if rs.returncode else ''}")
-sys.exit(1 if fail or not good5 or not good18 else 0)
+# the documented "off" of -csph_h_stretch is a value the user may give (it was refused as out of range)
+rh = run(["-csph_h_stretch", "1"])
+good_h = rh.returncode == 0
+print(f"{'ok  ' if good_h else 'FAIL'} -csph_h_stretch 1 (off) is accepted (rc {rh.returncode}) {rh.stderr[-200:] if rh.returncode else ''}")
+sys.exit(1 if fail or not good5 or not good18 or not good_h else 0)

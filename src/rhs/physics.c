@@ -116,7 +116,7 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
                     "A fluid's h reaches its lattice's long spacing sqrt(S) f (f = sigma_max/sqrt(det F) of the "
                     "deformation gradient F it integrates) within 2h/1.76: h = max(eta sqrt(S), 0.88 sqrt(S) f), at "
                     "most this factor times eta sqrt(S) (1: off; needs the gradient pass: docs/method-notes.md 7f)",
-                    1.0, &ph->h_stretch, CSPH_RANGE(1.0, 8.0, PETSC_TRUE, PETSC_TRUE), NULL));
+                    1.0, &ph->h_stretch, CSPH_RANGE(1.0, 8.0, PETSC_FALSE, PETSC_FALSE), NULL));
   CsphRequire(comm, ph->h_stretch == 1.0 || CsphPhysicsGradients(ph),
               "-csph_h_stretch: %g needs the velocity gradient (-csph_reconstruction muscl or -csph_correction kgc)",
               (double)ph->h_stretch);

@@ -92,7 +92,8 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   PetscCall(CsphPartitionSetFromOptions(sim->comm, &sim->part));
   /* the state carries what the scene's materials need: a gas run has no stress slots */
   CsphMaterialsStateNeeds(&sim->ph.mats, &needs);
-  needs.stretch = (PetscBool)(sim->ph.h_stretch > 1.0);
+  for (PetscInt i = 0; i < sim->ph.mats.nmat; i++) /* only a fluid's h follows its stretch */
+    needs.stretch = (PetscBool)(needs.stretch || (sim->ph.h_stretch > 1.0 && !sim->ph.mats.strength[i].ops.moduli));
   PetscCall(CsphStateLayoutSetUp(&L, sim->ph.energy, &needs));
   L.dual_eta    = sim->ph.dual_eta;
   sim->P.layout = L;
