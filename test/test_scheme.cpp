@@ -676,3 +676,64 @@ TEST_CASE("-csph_h_stretch: F follows a linear velocity field, h the lattice's l
     CsphSimDestroy(&sim);
   }
 }
+
+TEST_CASE("-csph_h_aniso: the elliptic kernel's axes from F, exact corrected gradients, momentum and energy exact",
+          "[stretch]")
+{
+  // docs/method-notes.md 7g. F = diag(4, 1): axis ratio 4 along x; a simple shear [[1, 1], [0, 1]]: s1/s2 = the
+  // golden ratio squared; a rotation: 1; the cap holds the ratio
+  const PetscReal D1[4] = {3, 0, 0, 0}, D2[4] = {0, 1, 0, 0}, c = std::cos(0.7), s = std::sin(0.7);
+  const PetscReal D3[4] = {c - 1, -s, s, c - 1};
+  PetscReal       v[2], G[3];
+  CHECK(CsphAnisoRatio(D1, 8.0, v) == Approx(4.0).epsilon(1e-14));
+  CHECK(std::fabs(std::fabs(v[0]) - 1.0) < 1e-14);
+  CHECK(CsphAnisoRatio(D2, 8.0, v) == Approx(0.5 * (3 + std::sqrt(5.0))).epsilon(1e-13));
+  CHECK(CsphAnisoRatio(D3, 8.0, v) == Approx(1.0).epsilon(1e-12));
+  CHECK(CsphAnisoRatio(D1, 2.5, v) == 2.5);
+  CsphAnisoG(D1, 8.0, 2.0, G); // semi-axes 2 along x and 2/4 along y
+  CHECK(G[0] == Approx(0.5).epsilon(1e-14));
+  CHECK(std::fabs(G[1]) < 1e-15);
+  CHECK(G[2] == Approx(2.0).epsilon(1e-14));
+  // a linear velocity field on the blob with F random per particle: the corrected gradient is exact for any kernel
+  // shape, and the pairs exchange momentum and energy exactly (the pair's G is the mean of the two)
+  const PetscReal Gu[2][2] = {{0.3, 0.1}, {-0.2, 0.05}};
+  CsphSim        *sim      = MakeSim(Blob("planar", "harmonic") + " -csph_h_aniso 4");
+  REQUIRE(sim);
+  const Slots S(sim);
+  const int   st = (int)sim->P.layout.stretch;
+  REQUIRE(st >= 0);
+  State x = GetState(sim);
+  for (PetscInt i = 0; i < x.n; i++) {
+    PetscReal *r = &x.x[i * S.bs];
+    for (int a = 0; a < 2; a++) r[S.ux + a] = Gu[a][0] * r[S.x] + Gu[a][1] * r[S.y];
+    for (int k = 0; k < 4; k++) r[st + k] = 0.6 * Hash(Id(sim, i), 4 + k);
+  }
+  Redistribute(sim, x);
+  auto     f     = Rhs(sim);
+  PetscInt exact = 0;
+  for (PetscInt i = 0; i < NOwn(sim); i++) {
+    const CsphGrad &g    = sim->rhs.gu[i];
+    double          gerr = 0;
+    for (int a = 0; a < 2; a++)
+      for (int b = 0; b < 2; b++) gerr = std::max(gerr, std::fabs(g.g[CSPH_Q_U + a][b] - Gu[a][b]));
+    exact += gerr < 1e-12;
+  }
+  INFO("exact gradients " << exact << " of " << NOwn(sim));
+  CHECK(exact >= NOwn(sim) - 4); // but at body 1's four corners (the clamp), as in the isotropic test
+  CsphSimDestroy(&sim);
+  for (const char *variant : {" -csph_reconstruction none", " -csph_reconstruction muscl"}) {
+    double rel[3];
+    sim = MakeSim(Blob("planar", "harmonic") + variant + " -csph_h_aniso 4");
+    REQUIRE(sim);
+    Perturb(sim);
+    x = GetState(sim);
+    for (PetscInt i = 0; i < x.n; i++)
+      for (int k = 0; k < 4; k++) x.x[i * S.bs + st + k] = 0.6 * Hash(Id(sim, i), 4 + k);
+    Redistribute(sim, x);
+    Imbalance(sim, rel);
+    INFO(variant << ": x-momentum " << rel[0] << ", energy " << rel[2]);
+    CHECK(rel[0] < 1e-13);
+    CHECK(rel[2] < 1e-13);
+    CsphSimDestroy(&sim);
+  }
+}

@@ -34,6 +34,7 @@ typedef struct {
   PetscReal              eta, h_max, axis_zone, axis_blend;
   PetscBool              cap_held;  /* -csph_h_max_weight held */
   PetscReal              h_stretch; /* -csph_h_stretch */
+  PetscReal              h_aniso;   /* -csph_h_aniso */
   PetscReal              t;         /* time of the state (a programmed burn's fraction depends on it) */
 } CsphDeriveCtx;
 
@@ -65,6 +66,12 @@ PETSC_EXTERN PetscReal CsphStretchFactor(const PetscReal *D);
    f = 1.53 = 2 eta / kappa, where the isotropic h still suffices (Sod's lattices are left alone) */
 #define CSPH_STRETCH_KAPPA 1.76
 PETSC_EXTERN PetscReal CsphStretchH(const PetscReal *D, PetscReal eta, PetscReal fmax);
+/* -csph_h_aniso (docs/method-notes.md 7g, 2-D): the axis ratio a1/a2 = min(s1/s2, rmax) of the elliptic kernel of a
+   fluid whose deformation gradient is F = I + D (s1 >= s2 its singular values), and the unit long axis v1 (the
+   eigenvector of F F^T for s1^2); the inverse smoothing tensor G = v1 v1^T/a1 + v2 v2^T/a2 of semi-axes a1, a1/ratio
+   (dim.h storage) */
+PETSC_EXTERN PetscReal CsphAnisoRatio(const PetscReal *D, PetscReal rmax, PetscReal v1[CSPH_DIM]);
+PETSC_EXTERN void      CsphAnisoG(const PetscReal *D, PetscReal rmax, PetscReal a1, PetscReal G[CSPH_NSYM]);
 /* h of every record (the stretch factor of fluids from the state rows st when the layout has the block) */
 PETSC_EXTERN PetscReal CsphDeriveSmoothing(const CsphDeriveCtx *ctx, const PetscReal *st, PetscInt n, CsphPart *rec);
 /* Local index of the lowest-id inadmissible particle among the first n (-1: none): rho > 0,

@@ -102,6 +102,42 @@ static inline PetscReal CsphKerneldW(const CsphKernel *k, PetscReal q, PetscReal
   return k->sigma * CsphKerneldWq(k->type, q) / CsphHPow(h);
 }
 
+/* The elliptic kernel of -csph_h_aniso (docs/method-notes.md 7g): W_ab = sigma det(G) w(|G dx|) with the pair's
+   G = (G_a + G_b)/2 of the two inverse smoothing tensors (symmetric in a, b, so grad_a W_ab = -grad_b W_ab).
+   CsphAnisoPair sets q = |G dx|, det G and z = G G dx (grad_a W = sigma det G w'(q)/q z). */
+static inline void CsphAnisoPair(const PetscReal Ga[CSPH_NSYM], const PetscReal Gb[CSPH_NSYM],
+                                 const PetscReal dx[CSPH_DIM], PetscReal *q, PetscReal *det, PetscReal z[CSPH_DIM])
+{
+  PetscReal G[CSPH_NSYM], y[CSPH_DIM];
+  for (int c = 0; c < CSPH_NSYM; c++) G[c] = 0.5 * (Ga[c] + Gb[c]);
+  CsphSymMult(G, dx, y);
+  CsphSymMult(G, y, z);
+  *q = PetscSqrtReal(CsphDot(y, y));
+#if CSPH_DIM == 2
+  *det = G[0] * G[2] - G[1] * G[1];
+#else
+  *det = G[0] * (G[3] * G[5] - G[4] * G[4]) - G[1] * (G[1] * G[5] - G[4] * G[2]) + G[2] * (G[1] * G[4] - G[3] * G[2]);
+#endif
+}
+/* ... its gradient's component along the pair line, e_ab . grad_a W = sigma det G w'(q) q/d (the isotropic pair's
+   W'/h_ab): the pair keeps its contact problem on the line through the two particles (eqs. 12-17), and the
+   correction's L, built from the same vectors, stays symmetric and makes the scheme consistent (without it the
+   pair-line form of an elliptic kernel is not: its L is diag(2 g2, 2 g1)/(g1 + g2) for G = diag(g1, g2)) */
+static inline PetscReal CsphAnisoGrad(CsphKernelType kt, PetscReal sigma, const PetscReal Ga[CSPH_NSYM],
+                                      const PetscReal Gb[CSPH_NSYM], const PetscReal dx[CSPH_DIM], PetscReal d)
+{
+  PetscReal q, det, z[CSPH_DIM];
+  CsphAnisoPair(Ga, Gb, dx, &q, &det, z);
+  return sigma * det * CsphKerneldWq(kt, q) * q / d;
+}
+static inline PetscReal CsphAnisoW(const CsphKernel *k, const PetscReal Ga[CSPH_NSYM], const PetscReal Gb[CSPH_NSYM],
+                                   const PetscReal dx[CSPH_DIM])
+{
+  PetscReal q, det, z[CSPH_DIM];
+  CsphAnisoPair(Ga, Gb, dx, &q, &det, z);
+  return k->sigma * det * (k->type == CSPH_KERNEL_WENDLAND2 ? CsphWendland2W(q) : CsphCubicW(q));
+}
+
 #ifdef __cplusplus
 }
 #endif

@@ -22,6 +22,11 @@ typedef struct {
   PetscInt  mat;  /* material (fills the padding: the record stays 96 bytes in 2-D) */
 } CsphPart;
 
+/* -csph_h_aniso: the inverse smoothing tensor of each record (a parallel array, there only with the option) */
+typedef struct {
+  PetscReal G[CSPH_NSYM];
+} CsphAnisoPart;
+
 /* Per-particle accumulators of the pair loop. */
 typedef struct {
   PetscReal deps, du[CSPH_DIM], dE;

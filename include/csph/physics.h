@@ -48,6 +48,7 @@ typedef struct {
   PetscReal           volume_relax; /* -csph_volume_relax: eps relaxes toward the tiling volume over this many h/c */
   PetscInt            contact_z;    /* -csph_contact_impedance (CsphContactZ) */
   PetscReal           h_stretch;    /* -csph_h_stretch: largest factor on h for a stretched fluid lattice (1: off) */
+  PetscReal           h_aniso;      /* -csph_h_aniso: largest axis ratio of a fluid's elliptic kernel (1: off) */
   CsphAxisEnergy      axis_energy;
   PetscReal           axis_background; /* < 0: the lowest pressure of the state, at least 0 */
   PetscReal           dual_eta;

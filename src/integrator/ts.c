@@ -177,8 +177,10 @@ PetscErrorCode CsphStepCheck(CsphIntegrator *ti, const CsphDeriveCtx *dctx, cons
   for (PetscInt i = 0; i < n; i++) {
     const CsphPart *p = &ti->view.rec[i];
     PetscReal       s = ti->view.c[i] + PetscSqrtReal(CsphDot(p->u, p->u));
-    /* the h of the particle's mean spacing: a stretched lattice's (-csph_h_stretch) is larger, not its step */
-    const PetscReal h = PetscMin(p->h, dctx->eta * dctx->geom->size(p->V, p->r));
+    /* the h of the particle's mean spacing: a stretched lattice's (-csph_h_stretch) is larger, not its step; an
+       elliptic kernel's (-csph_h_aniso) short semi-axis, h_iso^2 over the long one */
+    const PetscReal hi = PetscMin(p->h, dctx->eta * dctx->geom->size(p->V, p->r));
+    const PetscReal h  = dctx->h_aniso > 1.0 ? hi * hi / p->h : hi;
     if (s > 0 && h / s < lo) {
       lo = h / s;
       at = i;

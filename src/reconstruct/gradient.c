@@ -9,6 +9,7 @@ typedef struct {
   const CsphSolidPart *ss; /* solids: the stress of each record */
   CsphStressGrad      *sg; /* ... its uncorrected gradient sums */
   CsphGrad            *g;  /* raw sums: Li holds L, g the uncorrected sums */
+  const CsphAnisoPart *as; /* -csph_h_aniso: the records' inverse smoothing tensors (NULL: isotropic) */
   CsphKernelType       kt;
   PetscReal            sigma;
 } GradCtx;
@@ -18,13 +19,15 @@ static inline void PairGradAny(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
 {
   GradCtx        *ctx = (GradCtx *)vctx;
   const CsphPart *a = &ctx->ps[i], *b = &ctx->ps[j];
-  const PetscReal d = PetscSqrtReal(r2), q = d / hab;
-  const PetscReal dw = CsphKerneldWq(ctx->kt, q);
-  const PetscReal gw = ctx->sigma * dw / (CsphHPowGrad(hab) * d); /* grad_a W = gw dx */
   const PetscReal Sa = a->V / a->r, Sb = b->V / b->r;
   PetscReal       g[CSPH_DIM], l[CSPH_NSYM], dq[CSPH_NQ];
   CsphGrad       *ga = &ctx->g[i], *gb = &ctx->g[j];
 
+  const PetscReal d = PetscSqrtReal(r2), q = d / hab;
+  const PetscReal gw = ctx->as
+                         ? CsphAnisoGrad(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, d) / d
+                         : ctx->sigma * CsphKerneldWq(ctx->kt, q) / (CsphHPowGrad(hab) * d); /* grad_a W = gw dx */
+  if (gw == 0.0) return; /* -csph_h_aniso: outside the ellipse */
   for (int k = 0; k < CSPH_DIM; k++) g[k] = gw * dx[k];
   /* (x_b - x_a) = -dx; L += S grad W (x) (x_b - x_a); both particles get the same form */
   for (int c = 0; c < CSPH_NSYM; c++) l[c] = -g[CsphSymRow(c)] * dx[CsphSymCol(c)];
@@ -74,6 +77,7 @@ PetscErrorCode CsphRHSGradients(CsphRHS *r)
   ctx.sigma = r->ph->kernel.sigma;
   ctx.ss    = r->ss;
   ctx.sg    = r->sgs;
+  ctx.as    = r->as;
   if (solid) {
     PetscCall(PetscArrayzero(r->sgs, rec->n));
     CsphCellWalk(&r->cl, r->ps, PairGradSolid, &ctx);

@@ -162,6 +162,42 @@ PetscReal CsphStretchFactor(const PetscReal *D)
 #endif
   return PetscIsInfOrNanReal(f) ? PETSC_MAX_REAL : PetscMax(f, 1.0); /* a degenerate F: as stretched as can be */
 }
+PetscReal CsphAnisoRatio(const PetscReal *D, PetscReal rmax, PetscReal v1[CSPH_DIM])
+{
+#if CSPH_DIM == 2
+  const PetscReal F00 = 1.0 + D[0], F01 = D[1], F10 = D[2], F11 = 1.0 + D[3];
+  const PetscReal Bxx = F00 * F00 + F01 * F01, Bxy = F00 * F10 + F01 * F11, Byy = F10 * F10 + F11 * F11;
+  const PetscReal m = 0.5 * (Bxx + Byy), w = PetscSqrtReal(0.25 * PetscSqr(Bxx - Byy) + Bxy * Bxy);
+  const PetscReal l1 = m + w, l2 = PetscMax(m - w, 0.0);
+  /* the eigenvector of l1: (Bxy, l1 - Bxx) or (l1 - Byy, Bxy), whichever is longer (round-off) */
+  PetscReal x = Bxy, y = l1 - Bxx;
+  if (PetscAbsReal(l1 - Byy) > PetscAbsReal(y)) x = l1 - Byy, y = Bxy;
+  const PetscReal nv    = PetscSqrtReal(x * x + y * y);
+  v1[0]                 = nv > 0 ? x / nv : 1.0;
+  v1[1]                 = nv > 0 ? y / nv : 0.0;
+  const PetscReal ratio = l2 > 0 ? PetscSqrtReal(l1 / l2) : PETSC_MAX_REAL;
+  return PetscMin(PetscMax(ratio, 1.0), rmax);
+#else
+  (void)D;
+  (void)rmax;
+  for (int d = 0; d < CSPH_DIM; d++) v1[d] = d == 0;
+  return 1.0;
+#endif
+}
+void CsphAnisoG(const PetscReal *D, PetscReal rmax, PetscReal a1, PetscReal G[CSPH_NSYM])
+{
+  PetscReal       v[CSPH_DIM];
+  const PetscReal ratio = CsphAnisoRatio(D, rmax, v), g1 = 1.0 / a1, g2 = ratio / a1;
+#if CSPH_DIM == 2
+  /* G = g1 v1 v1^T + g2 v2 v2^T, v2 = (-v1y, v1x) */
+  G[0] = g1 * v[0] * v[0] + g2 * v[1] * v[1];
+  G[1] = (g1 - g2) * v[0] * v[1];
+  G[2] = g1 * v[1] * v[1] + g2 * v[0] * v[0];
+#else
+  for (int c = 0; c < CSPH_NSYM; c++) G[c] = CsphSymRow(c) == CsphSymCol(c) ? g1 : 0.0;
+  (void)g2;
+#endif
+}
 PetscReal CsphStretchH(const PetscReal *D, PetscReal eta, PetscReal fmax)
 {
   return PetscMin(PetscMax(1.0, CsphStretchFactor(D) * CSPH_STRETCH_KAPPA / (2.0 * eta)), fmax);
@@ -182,8 +218,12 @@ PetscReal CsphDeriveSmoothing(const CsphDeriveCtx *ctx, const PetscReal *st, Pet
   for (PetscInt i = 0; i < n; i++) {
     CsphPart *p  = &rec[i];
     PetscReal hu = ctx->eta * ctx->geom->size(p->V, p->r);
-    if (stretch && !ctx->mats->strength[p->mat].ops.moduli)
-      hu *= CsphStretchH(&st[i * L->bs + L->stretch], ctx->eta, ctx->h_stretch);
+    if (stretch && !ctx->mats->strength[p->mat].ops.moduli) {
+      PetscReal v1[CSPH_DIM];
+      /* the elliptic kernel's long semi-axis (the pair search's reach): eta sqrt(S) sqrt(ratio) */
+      if (ctx->h_aniso > 1.0) hu *= PetscSqrtReal(CsphAnisoRatio(&st[i * L->bs + L->stretch], ctx->h_aniso, v1));
+      else hu *= CsphStretchH(&st[i * L->bs + L->stretch], ctx->eta, ctx->h_stretch);
+    }
     if (hu > h_max) {
       p->h = h_max;
       if (held) p->V *= PetscPowRealInt(h_max / hu, CSPH_DIM);

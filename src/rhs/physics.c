@@ -117,6 +117,15 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
                     "deformation gradient F it integrates) within 2h/1.76: h = max(eta sqrt(S), 0.88 sqrt(S) f), at "
                     "most this factor times eta sqrt(S) (1: off; needs the gradient pass: docs/method-notes.md 7f)",
                     1.0, &ph->h_stretch, CSPH_RANGE(1.0, 8.0, PETSC_FALSE, PETSC_FALSE), NULL));
+  PetscCall(
+    CsphOptionsReal("-csph_h_aniso",
+                    "Experimental: a fluid's kernel is an ellipse with the axes of the deformation gradient F it "
+                    "integrates (ASPH, its W' along the pair line): semi-axes eta sqrt(S) (s1/s2)^(+-1/2) of F's "
+                    "singular values s1 >= s2, the ratio "
+                    "at most this value (1: off; 2-D builds; needs the correction: docs/method-notes.md 7g)",
+                    1.0, &ph->h_aniso, CSPH_RANGE(1.0, 64.0, PETSC_FALSE, PETSC_FALSE), NULL));
+  CsphRequire(comm, ph->h_aniso == 1.0 || (ph->correction == CSPH_CORR_KGC && ph->h_stretch == 1.0 && CSPH_DIM == 2),
+              "-csph_h_aniso: %g needs -csph_correction kgc, a 2-D build and -csph_h_stretch 1", (double)ph->h_aniso);
   CsphRequire(comm, ph->h_stretch == 1.0 || CsphPhysicsGradients(ph),
               "-csph_h_stretch: %g needs the velocity gradient (-csph_reconstruction muscl or -csph_correction kgc)",
               (double)ph->h_stretch);
@@ -158,6 +167,7 @@ void CsphPhysicsDeriveCtx(const CsphPhysics *ph, const CsphStateLayout *L, CsphD
   ctx->h_max      = ph->h_max;
   ctx->cap_held   = (PetscBool)(ph->cap_weight == CSPH_CAP_HELD);
   ctx->h_stretch  = ph->h_stretch;
+  ctx->h_aniso    = ph->h_aniso;
   ctx->axis_zone  = ph->axis_zone;
   ctx->axis_blend = ph->axis_blend;
   ctx->t          = 0.0;

@@ -61,6 +61,7 @@ PetscErrorCode CsphRHSDestroy(CsphRHS *r)
   PetscCall(PetscFree2(r->ps, r->acc));
   PetscCall(PetscFree2(r->gu, r->gs));
   PetscCall(PetscFree5(r->su, r->ss, r->sacc, r->sgu, r->sgs));
+  PetscCall(PetscFree2(r->au, r->as));
   PetscCall(CsphCellListDestroy(&r->cl));
   r->cap = 0;
   PetscFunctionReturn(0);
@@ -85,6 +86,8 @@ static PetscErrorCode Reserve(CsphRHS *r, PetscInt n, PetscInt nall)
     PetscCall(PetscFree5(r->su, r->ss, r->sacc, r->sgu, r->sgs));
     if (r->L->nstress > 0)
       PetscCall(PetscMalloc5(r->cap, &r->su, r->cap, &r->ss, r->cap, &r->sacc, r->cap, &r->sgu, r->cap, &r->sgs));
+    PetscCall(PetscFree2(r->au, r->as));
+    if (r->ph->h_aniso > 1.0) PetscCall(PetscMalloc2(r->cap, &r->au, r->cap, &r->as));
   }
   PetscFunctionReturn(0);
 }
@@ -193,6 +196,26 @@ static void SolidRecords(CsphRHS *r)
   for (PetscInt k = 0; k < r->rec.n; k++) r->ss[k] = r->su[r->cl.order[k]];
 }
 
+/* -csph_h_aniso: the inverse smoothing tensor of every record, a fluid's from its F (the long semi-axis its h), any
+   other's isotropic 1/h; a mirror ghost's its source's reflected like a symmetric tensor; then in cell order */
+static void AnisoRecords(CsphRHS *r)
+{
+  const CsphStateLayout *L     = r->L;
+  const PetscInt         nreal = r->rec.nown + r->rec.nhalo;
+  for (PetscInt k = 0; k < r->rec.n; k++) {
+    CsphAnisoPart  *q = &r->au[k];
+    const CsphPart *p = &r->rec.p[k];
+    if (k >= nreal) {
+      *q = r->au[r->rec.msrc[k]];
+      CsphParityReflect(CSPH_PARITY_SYMTENSOR, r->rec.mdim[k], q->G);
+    } else if (L->stretch >= 0 && !r->ph->mats.strength[p->mat].ops.moduli)
+      CsphAnisoG(&r->st[k * L->bs + L->stretch], r->ph->h_aniso, p->h, q->G);
+    else
+      for (int c = 0; c < CSPH_NSYM; c++) q->G[c] = CsphSymRow(c) == CsphSymCol(c) ? 1.0 / p->h : 0.0;
+  }
+  for (PetscInt k = 0; k < r->rec.n; k++) r->as[k] = r->au[r->cl.order[k]];
+}
+
 /* The background pressure of the near-axis zone's axial force (docs/method-notes.md 4): the option, or
    the lowest pressure of the owned particles of every rank, at least 0 (a minimum: the same on any
    number of ranks). Only an axis with the exchange form uses it. */
@@ -261,6 +284,7 @@ static PetscErrorCode Prepare(CsphRHS *r, const PetscReal *X, PetscBool *ok)
   PetscCall(Reserve(r, n + nh, r->rec.n));
   PetscCall(CsphRHSNeighbours(r));
   if (L->nstress > 0) SolidRecords(r);
+  if (ph->h_aniso > 1.0) AnisoRecords(r);
   PetscFunctionReturn(0);
 }
 
@@ -339,15 +363,17 @@ static void StretchRates(CsphRHS *r, const PetscReal *X, PetscReal *F)
    surface: |sum_b W_ab S_b (x_b - x_a)| > 0.1 s_a h_a) is marked as not interior; its sum misses
    the outside. */
 typedef struct {
-  const CsphPart *ps;
-  PetscReal      *n, *m1; /* per sorted record: sum S W, and sum S W (x_b - x_a) */
-  CsphKernel      k;
+  const CsphPart      *ps;
+  PetscReal           *n, *m1; /* per sorted record: sum S W, and sum S W (x_b - x_a) */
+  CsphKernel           k;
+  const CsphAnisoPart *as; /* -csph_h_aniso (NULL: isotropic) */
 } OwnCtx;
 
 static void OwnPair(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab, void *vctx)
 {
   OwnCtx         *c  = (OwnCtx *)vctx;
-  const PetscReal w  = CsphKernelW(&c->k, PetscSqrtReal(r2) / hab, hab);
+  const PetscReal w  = c->as ? CsphAnisoW(&c->k, c->as[i].G, c->as[j].G, dx)
+                             : CsphKernelW(&c->k, PetscSqrtReal(r2) / hab, hab);
   const PetscReal wa = w * c->ps[j].V / c->ps[j].r, wb = w * c->ps[i].V / c->ps[i].r; /* S_b W for a, S_a W for b */
   c->n[i] += wa;
   c->n[j] += wb;
@@ -371,18 +397,20 @@ static PetscReal StretchedLatticeSum(const CsphRHS *r, const CsphPart *p)
    not the kernel's aliasing: +9.5e-4 at eta = 1.35) and whether it is interior */
 static PetscErrorCode OwnSums(CsphRHS *r, PetscReal *s, PetscBool *interior)
 {
-  const PetscInt n = r->halo->nown;
-  OwnCtx         c;
+  const PetscInt  n              = r->halo->nown;
+  const PetscReal zero[CSPH_DIM] = {0};
+  OwnCtx          c;
 
   PetscFunctionBegin;
   PetscCall(PetscCalloc2(r->rec.n, &c.n, (size_t)r->rec.n * CSPH_DIM, &c.m1));
   c.ps = r->ps;
   c.k  = r->ph->kernel;
+  c.as = r->as;
   CsphCellWalk(&r->cl, r->ps, OwnPair, &c);
   for (PetscInt k = 0; k < r->rec.n; k++) {
     const CsphPart *p = &r->ps[k];
     if (p->src >= n) continue;
-    s[k]        = c.n[k] + p->V / p->r * CsphKernelW(&c.k, 0.0, p->h);
+    s[k] = c.n[k] + p->V / p->r * (c.as ? CsphAnisoW(&c.k, c.as[k].G, c.as[k].G, zero) : CsphKernelW(&c.k, 0.0, p->h));
     interior[k] = (PetscBool)(PetscSqrtReal(CsphDot(&c.m1[k * CSPH_DIM], &c.m1[k * CSPH_DIM])) < 0.1 * s[k] * p->h);
     s[k] /= r->ph->h_stretch > 1.0 ? StretchedLatticeSum(r, p) : r->sl;
   }

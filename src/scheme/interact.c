@@ -34,6 +34,7 @@ typedef struct {
   const CsphSolidPart  *ss;       /* solids: stress and shear impedance per sorted record (NULL: a gas run) */
   CsphSolidAcc         *sacc;     /* ... velocity-gradient accumulators */
   const CsphStressGrad *sg;       /* ... stress gradients (MUSCL) */
+  const CsphAnisoPart  *as;       /* -csph_h_aniso: inverse smoothing tensors per sorted record (NULL: isotropic) */
 } ForceCtx;
 
 static inline const CsphMaterialPair *MaterialPair(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b)
@@ -62,6 +63,14 @@ static inline PetscBool SelfImage(const ForceCtx *ctx, const CsphPart *a, const 
 static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal d, PetscReal hab)
 {
   return self ? CsphKernelGradSelfImage(ctx->kt, ctx->sigma, d, hab) : CsphKernelGrad(ctx->kt, ctx->sigma, d, hab);
+}
+
+/* The isotropic h of the same area (volume) as the pair's ellipse: det(G)^(-1/dim) */
+static inline PetscReal AnisoMeanH(const PetscReal Ga[CSPH_NSYM], const PetscReal Gb[CSPH_NSYM])
+{
+  PetscReal q, det, z[CSPH_DIM], zero[CSPH_DIM] = {0};
+  CsphAnisoPair(Ga, Gb, zero, &q, &det, z);
+  return CSPH_DIM == 2 ? 1.0 / PetscSqrtReal(det) : 1.0 / PetscCbrtReal(det);
 }
 
 /* The owned or halo record a record stands for: itself, or the source of a mirror ghost (of a
@@ -392,11 +401,17 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
   const CsphPart *a = &ctx->ps[i], *b = &ctx->ps[j];
   CsphAcc        *fa = &ctx->acc[i], *fb = &ctx->acc[j];
   const PetscBool self = SelfImage(ctx, a, b);
-  const PetscReal d = PetscSqrtReal(r2), gw = GradWPair(ctx, self, d, hab);
-  PetscReal       ql[CSPH_NQ], qr[CSPH_NQ], e[CSPH_DIM], n[CSPH_DIM], ca, cb, ea, eb, Ps, Us;
+  const PetscReal d    = PetscSqrtReal(r2);
+  PetscReal       ql[CSPH_NQ], qr[CSPH_NQ], e[CSPH_DIM], n[CSPH_DIM], ca, cb, ea, eb, Ps, Us, gw;
 
+  for (int k = 0; k < CSPH_DIM; k++) e[k] = dx[k] / d;
+  /* the elliptic kernel's W' along e_ab; a particle's pair with its own image keeps the isotropic wall law at the
+     ellipse's mean h */
+  if (ctx->as && !self) {
+    gw = CsphAnisoGrad(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, d);
+    if (gw == 0.0) return; /* outside the ellipse, inside the circle of its long axis the search used */
+  } else gw = GradWPair(ctx, self, d, ctx->as ? AnisoMeanH(ctx->as[i].G, ctx->as[j].G) : hab);
   for (int k = 0; k < CSPH_DIM; k++) {
-    e[k]             = dx[k] / d;
     n[k]             = -e[k];
     ql[CSPH_Q_U + k] = a->u[k];
     qr[CSPH_Q_U + k] = b->u[k];
@@ -586,6 +601,7 @@ PetscErrorCode CsphRHSPairs(CsphRHS *r)
   ctx.ss       = r->ss;
   ctx.sacc     = r->sacc;
   ctx.sg       = r->sgs;
+  ctx.as       = r->as;
   if (r->L->nstress > 0) {
     const PetscBool muscl = (PetscBool)(ph->reconstruction == CSPH_RECON_MUSCL);
     const PetscBool kgc   = (PetscBool)(ph->correction == CSPH_CORR_KGC);

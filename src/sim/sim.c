@@ -93,7 +93,8 @@ PetscErrorCode CsphSimSetFromOptions(CsphSim *sim)
   /* the state carries what the scene's materials need: a gas run has no stress slots */
   CsphMaterialsStateNeeds(&sim->ph.mats, &needs);
   for (PetscInt i = 0; i < sim->ph.mats.nmat; i++) /* only a fluid's h follows its stretch */
-    needs.stretch = (PetscBool)(needs.stretch || (sim->ph.h_stretch > 1.0 && !sim->ph.mats.strength[i].ops.moduli));
+    needs.stretch = (PetscBool)(needs.stretch || ((sim->ph.h_stretch > 1.0 || sim->ph.h_aniso > 1.0) &&
+                                                  !sim->ph.mats.strength[i].ops.moduli));
   PetscCall(CsphStateLayoutSetUp(&L, sim->ph.energy, &needs));
   L.dual_eta    = sim->ph.dual_eta;
   sim->P.layout = L;
