@@ -603,6 +603,46 @@ TEST_CASE("a near-vacuum particle at the h cap does not drive its neighbours", "
     }
 }
 
+// The blob with U = G x and the deformation gradient F = I + D everywhere (D null: F random per particle)
+static CsphSim *LinearBlobF(const std::string &opts, const PetscReal G[2][2], const PetscReal *D)
+{
+  CsphSim *sim = MakeSim(Blob("planar", "harmonic") + opts);
+  if (sim && sim->P.layout.stretch < 0) CsphSimDestroy(&sim); // the option did not add F: fail the REQUIRE
+  if (!sim) return nullptr;
+  const Slots S(sim);
+  const int   st = (int)sim->P.layout.stretch;
+  State       x  = GetState(sim);
+  for (PetscInt i = 0; i < x.n; i++) {
+    PetscReal *r = &x.x[i * S.bs];
+    for (int a = 0; a < 2; a++) r[S.ux + a] = G[a][0] * r[S.x] + G[a][1] * r[S.y];
+    for (int k = 0; k < 4; k++) r[st + k] = D ? D[k] : 0.6 * Hash(Id(sim, i), 4 + k);
+  }
+  Redistribute(sim, x);
+  return sim;
+}
+
+// The blob perturbed, its deformation gradient F random per particle (so are h and, with -csph_h_aniso, the kernel's
+// shape): the pairs exchange momentum and energy exactly, to 1e-13 as the other conservative terms
+static void CheckConservedRandomF(const std::string &opts)
+{
+  double   rel[3];
+  CsphSim *sim = MakeSim(Blob("planar", "harmonic") + opts);
+  REQUIRE(sim);
+  const Slots S(sim);
+  const int   st = (int)sim->P.layout.stretch;
+  REQUIRE(st >= 0);
+  Perturb(sim);
+  State x = GetState(sim);
+  for (PetscInt i = 0; i < x.n; i++)
+    for (int k = 0; k < 4; k++) x.x[i * S.bs + st + k] = 0.6 * Hash(Id(sim, i), 4 + k);
+  Redistribute(sim, x);
+  Imbalance(sim, rel);
+  INFO(opts << ": x-momentum " << rel[0] << ", energy " << rel[2]);
+  CHECK(rel[0] < 1e-13);
+  CHECK(rel[2] < 1e-13);
+  CsphSimDestroy(&sim);
+}
+
 TEST_CASE("-csph_h_stretch: F follows a linear velocity field, h the lattice's largest stretch, momentum and energy "
           "exact",
           "[stretch]")
@@ -619,21 +659,13 @@ TEST_CASE("-csph_h_stretch: F follows a linear velocity field, h the lattice's l
   // dF/dt = G F to round-off, and h = eta sqrt(S) 2 kappa / (2 eta) (CsphStretchH: the long spacing 2 sqrt(S)
   // within 2h/kappa; below the cap 3)
   const PetscReal G[2][2] = {{0.3, 0.1}, {-0.2, 0.05}};
-  CsphSim        *sim     = MakeSim(Blob("planar", "harmonic") + " -csph_h_stretch 3");
+  CsphSim        *sim     = LinearBlobF(" -csph_h_stretch 3", G, D1);
   REQUIRE(sim);
   const Slots S(sim);
-  const int   st = (int)sim->P.layout.stretch;
-  REQUIRE(st >= 0);
-  State x = GetState(sim);
-  for (PetscInt i = 0; i < x.n; i++) {
-    PetscReal *r = &x.x[i * S.bs];
-    for (int a = 0; a < 2; a++) r[S.ux + a] = G[a][0] * r[S.x] + G[a][1] * r[S.y];
-    for (int k = 0; k < 4; k++) r[st + k] = D1[k];
-  }
-  Redistribute(sim, x);
-  auto     f    = Rhs(sim);
-  double   emax = 0, hdev = 0;
-  PetscInt exact = 0;
+  const int   st   = (int)sim->P.layout.stretch;
+  auto        f    = Rhs(sim);
+  double      emax = 0, hdev = 0;
+  PetscInt    exact = 0;
   for (PetscInt i = 0; i < NOwn(sim); i++) {
     const CsphPart &p = Rec(sim, i);
     const CsphGrad &g = sim->rhs.gu[i];
@@ -660,21 +692,8 @@ TEST_CASE("-csph_h_stretch: F follows a linear velocity field, h the lattice's l
   }
   CsphSimDestroy(&sim);
   // F different per particle (so is h): the pairs still exchange momentum and energy exactly
-  for (const char *variant : {" -csph_correction none", " -csph_correction kgc"}) {
-    double rel[3];
-    sim = MakeSim(Blob("planar", "harmonic") + variant + " -csph_h_stretch 3");
-    REQUIRE(sim);
-    Perturb(sim);
-    x = GetState(sim);
-    for (PetscInt i = 0; i < x.n; i++)
-      for (int k = 0; k < 4; k++) x.x[i * S.bs + st + k] = 0.6 * Hash(Id(sim, i), 4 + k);
-    Redistribute(sim, x);
-    Imbalance(sim, rel);
-    INFO(variant << ": x-momentum " << rel[0] << ", energy " << rel[2]);
-    CHECK(rel[0] < 1e-13); // as for the other conservative terms
-    CHECK(rel[2] < 1e-13);
-    CsphSimDestroy(&sim);
-  }
+  for (const char *variant : {" -csph_correction none", " -csph_correction kgc"})
+    CheckConservedRandomF(std::string(variant) + " -csph_h_stretch 3");
 }
 
 TEST_CASE("-csph_h_aniso: the elliptic kernel's axes from F, exact corrected gradients, momentum and energy exact",
@@ -697,18 +716,8 @@ TEST_CASE("-csph_h_aniso: the elliptic kernel's axes from F, exact corrected gra
   // a linear velocity field on the blob with F random per particle: the corrected gradient is exact for any kernel
   // shape, and the pairs exchange momentum and energy exactly (the pair's G is the mean of the two)
   const PetscReal Gu[2][2] = {{0.3, 0.1}, {-0.2, 0.05}};
-  CsphSim        *sim      = MakeSim(Blob("planar", "harmonic") + " -csph_h_aniso 4");
+  CsphSim        *sim      = LinearBlobF(" -csph_h_aniso 4", Gu, nullptr);
   REQUIRE(sim);
-  const Slots S(sim);
-  const int   st = (int)sim->P.layout.stretch;
-  REQUIRE(st >= 0);
-  State x = GetState(sim);
-  for (PetscInt i = 0; i < x.n; i++) {
-    PetscReal *r = &x.x[i * S.bs];
-    for (int a = 0; a < 2; a++) r[S.ux + a] = Gu[a][0] * r[S.x] + Gu[a][1] * r[S.y];
-    for (int k = 0; k < 4; k++) r[st + k] = 0.6 * Hash(Id(sim, i), 4 + k);
-  }
-  Redistribute(sim, x);
   auto     f     = Rhs(sim);
   PetscInt exact = 0;
   for (PetscInt i = 0; i < NOwn(sim); i++) {
@@ -721,19 +730,6 @@ TEST_CASE("-csph_h_aniso: the elliptic kernel's axes from F, exact corrected gra
   INFO("exact gradients " << exact << " of " << NOwn(sim));
   CHECK(exact >= NOwn(sim) - 4); // but at body 1's four corners (the clamp), as in the isotropic test
   CsphSimDestroy(&sim);
-  for (const char *variant : {" -csph_reconstruction none", " -csph_reconstruction muscl"}) {
-    double rel[3];
-    sim = MakeSim(Blob("planar", "harmonic") + variant + " -csph_h_aniso 4");
-    REQUIRE(sim);
-    Perturb(sim);
-    x = GetState(sim);
-    for (PetscInt i = 0; i < x.n; i++)
-      for (int k = 0; k < 4; k++) x.x[i * S.bs + st + k] = 0.6 * Hash(Id(sim, i), 4 + k);
-    Redistribute(sim, x);
-    Imbalance(sim, rel);
-    INFO(variant << ": x-momentum " << rel[0] << ", energy " << rel[2]);
-    CHECK(rel[0] < 1e-13);
-    CHECK(rel[2] < 1e-13);
-    CsphSimDestroy(&sim);
-  }
+  for (const char *variant : {" -csph_reconstruction none", " -csph_reconstruction muscl"})
+    CheckConservedRandomF(std::string(variant) + " -csph_h_aniso 4");
 }
