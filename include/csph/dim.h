@@ -43,6 +43,15 @@ static inline PetscReal CsphDot(const PetscReal a[CSPH_DIM], const PetscReal b[C
   return s;
 }
 
+/* det M of a symmetric M in upper-triangle storage */
+static inline PetscReal CsphSymDet(const PetscReal M[CSPH_NSYM])
+{
+#if CSPH_DIM == 2
+  return M[0] * M[2] - M[1] * M[1];
+#else
+  return M[0] * (M[3] * M[5] - M[4] * M[4]) - M[1] * (M[1] * M[5] - M[4] * M[2]) + M[2] * (M[1] * M[4] - M[3] * M[2]);
+#endif
+}
 /* y = M x for a symmetric M in upper-triangle storage */
 static inline void CsphSymMult(const PetscReal M[CSPH_NSYM], const PetscReal x[CSPH_DIM], PetscReal y[CSPH_DIM])
 {

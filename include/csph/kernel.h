@@ -112,12 +112,8 @@ static inline void CsphAnisoPair(const PetscReal Ga[CSPH_NSYM], const PetscReal 
   for (int c = 0; c < CSPH_NSYM; c++) G[c] = 0.5 * (Ga[c] + Gb[c]);
   CsphSymMult(G, dx, y);
   CsphSymMult(G, y, z);
-  *q = PetscSqrtReal(CsphDot(y, y));
-#if CSPH_DIM == 2
-  *det = G[0] * G[2] - G[1] * G[1];
-#else
-  *det = G[0] * (G[3] * G[5] - G[4] * G[4]) - G[1] * (G[1] * G[5] - G[4] * G[2]) + G[2] * (G[1] * G[4] - G[3] * G[2]);
-#endif
+  *q   = PetscSqrtReal(CsphDot(y, y));
+  *det = CsphSymDet(G);
 }
 /* ... its gradient's component along the pair line, e_ab . grad_a W = sigma det G w'(q) q/d (the isotropic pair's
    W'/h_ab): the pair keeps its contact problem on the line through the two particles (eqs. 12-17), and the

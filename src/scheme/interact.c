@@ -68,9 +68,9 @@ static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal
 /* The isotropic h of the same area (volume) as the pair's ellipse: det(G)^(-1/dim) */
 static inline PetscReal AnisoMeanH(const PetscReal Ga[CSPH_NSYM], const PetscReal Gb[CSPH_NSYM])
 {
-  PetscReal q, det, z[CSPH_DIM], zero[CSPH_DIM] = {0};
-  CsphAnisoPair(Ga, Gb, zero, &q, &det, z);
-  return CSPH_DIM == 2 ? 1.0 / PetscSqrtReal(det) : 1.0 / PetscCbrtReal(det);
+  PetscReal G[CSPH_NSYM];
+  for (int c = 0; c < CSPH_NSYM; c++) G[c] = 0.5 * (Ga[c] + Gb[c]);
+  return CSPH_DIM == 2 ? 1.0 / PetscSqrtReal(CsphSymDet(G)) : 1.0 / PetscCbrtReal(CsphSymDet(G));
 }
 
 /* The owned or halo record a record stands for: itself, or the source of a mirror ghost (of a
