@@ -716,20 +716,22 @@ TEST_CASE("-csph_h_aniso: the elliptic kernel's axes from F, exact corrected gra
   // a linear velocity field on the blob with F random per particle: the corrected gradient is exact for any kernel
   // shape, and the pairs exchange momentum and energy exactly (the pair's G is the mean of the two)
   const PetscReal Gu[2][2] = {{0.3, 0.1}, {-0.2, 0.05}};
-  CsphSim        *sim      = LinearBlobF(" -csph_h_aniso 4", Gu, nullptr);
-  REQUIRE(sim);
-  auto     f     = Rhs(sim);
-  PetscInt exact = 0;
-  for (PetscInt i = 0; i < NOwn(sim); i++) {
-    const CsphGrad &g    = sim->rhs.gu[i];
-    double          gerr = 0;
-    for (int a = 0; a < 2; a++)
-      for (int b = 0; b < 2; b++) gerr = std::max(gerr, std::fabs(g.g[CSPH_Q_U + a][b] - Gu[a][b]));
-    exact += gerr < 1e-12;
+  for (const char *form : {" -csph_h_aniso_form pairline", " -csph_h_aniso_form gradient"}) {
+    CsphSim *sim = LinearBlobF(std::string(" -csph_h_aniso 4") + form, Gu, nullptr);
+    REQUIRE(sim);
+    auto     f     = Rhs(sim);
+    PetscInt exact = 0;
+    for (PetscInt i = 0; i < NOwn(sim); i++) {
+      const CsphGrad &g    = sim->rhs.gu[i];
+      double          gerr = 0;
+      for (int a = 0; a < 2; a++)
+        for (int b = 0; b < 2; b++) gerr = std::max(gerr, std::fabs(g.g[CSPH_Q_U + a][b] - Gu[a][b]));
+      exact += gerr < 1e-12;
+    }
+    INFO(form << ": exact gradients " << exact << " of " << NOwn(sim));
+    CHECK(exact >= NOwn(sim) - 4); // but at body 1's four corners (the clamp), as in the isotropic test
+    CsphSimDestroy(&sim);
+    for (const char *variant : {" -csph_reconstruction none", " -csph_reconstruction muscl"})
+      CheckConservedRandomF(std::string(variant) + " -csph_h_aniso 4" + form);
   }
-  INFO("exact gradients " << exact << " of " << NOwn(sim));
-  CHECK(exact >= NOwn(sim) - 4); // but at body 1's four corners (the clamp), as in the isotropic test
-  CsphSimDestroy(&sim);
-  for (const char *variant : {" -csph_reconstruction none", " -csph_reconstruction muscl"})
-    CheckConservedRandomF(std::string(variant) + " -csph_h_aniso 4");
 }

@@ -126,6 +126,18 @@ static inline PetscReal CsphAnisoGrad(CsphKernelType kt, PetscReal sigma, const 
   CsphAnisoPair(Ga, Gb, dx, &q, &det, z);
   return sigma * det * CsphKerneldWq(kt, q) * q / d;
 }
+/* ... its true gradient grad_a W = gw e: the factor gw < 0 and the unit direction e of G G dx (-csph_h_aniso_form
+   gradient) */
+static inline PetscReal CsphAnisoGradTrue(CsphKernelType kt, PetscReal sigma, const PetscReal Ga[CSPH_NSYM],
+                                          const PetscReal Gb[CSPH_NSYM], const PetscReal dx[CSPH_DIM],
+                                          PetscReal e[CSPH_DIM])
+{
+  PetscReal q, det, z[CSPH_DIM];
+  CsphAnisoPair(Ga, Gb, dx, &q, &det, z);
+  const PetscReal nz = PetscSqrtReal(CsphDot(z, z));
+  for (int k = 0; k < CSPH_DIM; k++) e[k] = z[k] / nz;
+  return sigma * det * CsphKerneldWq(kt, q) * nz / q;
+}
 static inline PetscReal CsphAnisoW(const CsphKernel *k, const PetscReal Ga[CSPH_NSYM], const PetscReal Gb[CSPH_NSYM],
                                    const PetscReal dx[CSPH_DIM])
 {

@@ -26,6 +26,10 @@ typedef struct {
 typedef struct {
   PetscReal G[CSPH_NSYM];
 } CsphAnisoPart;
+/* ... and with its true gradient, the full correction matrix (row major): its raw sum, then its inverse */
+typedef struct {
+  PetscReal L[CSPH_DIM * CSPH_DIM];
+} CsphFullL;
 
 /* Per-particle accumulators of the pair loop. */
 typedef struct {

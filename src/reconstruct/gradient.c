@@ -10,6 +10,7 @@ typedef struct {
   CsphStressGrad      *sg; /* ... its uncorrected gradient sums */
   CsphGrad            *g;  /* raw sums: Li holds L, g the uncorrected sums */
   const CsphAnisoPart *as; /* -csph_h_aniso: the records' inverse smoothing tensors (NULL: isotropic) */
+  CsphFullL           *lf; /* ... -csph_h_aniso_form gradient: the raw full L per sorted record (NULL: L symmetric) */
   CsphKernelType       kt;
   PetscReal            sigma;
 } GradCtx;
@@ -29,6 +30,16 @@ static inline void PairGradAny(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
                          : ctx->sigma * CsphKerneldWq(ctx->kt, q) / (CsphHPowGrad(hab) * d); /* grad_a W = gw dx */
   if (gw == 0.0) return; /* -csph_h_aniso: outside the ellipse */
   for (int k = 0; k < CSPH_DIM; k++) g[k] = gw * dx[k];
+  if (ctx->lf) { /* the true gradient: L = sum S grad W (x) (x_b - x_a) is not symmetric */
+    PetscReal       e[CSPH_DIM];
+    const PetscReal gt = CsphAnisoGradTrue(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, e);
+    for (int k = 0; k < CSPH_DIM; k++) g[k] = gt * e[k];
+    for (int m = 0; m < CSPH_DIM; m++)
+      for (int k = 0; k < CSPH_DIM; k++) {
+        ctx->lf[i].L[m * CSPH_DIM + k] -= Sb * g[m] * dx[k];
+        ctx->lf[j].L[m * CSPH_DIM + k] -= Sa * g[m] * dx[k];
+      }
+  }
   /* (x_b - x_a) = -dx; L += S grad W (x) (x_b - x_a); both particles get the same form */
   for (int c = 0; c < CSPH_NSYM; c++) l[c] = -g[CsphSymRow(c)] * dx[CsphSymCol(c)];
   dq[CSPH_Q_RHO] = b->rho - a->rho;
@@ -62,6 +73,27 @@ static inline void PairGradSolid(PetscInt i, PetscInt j, const PetscReal dx[CSPH
   PairGradAny(i, j, dx, r2, hab, c, PETSC_TRUE);
 }
 
+/* -csph_h_aniso_form gradient (2-D): the full L's inverse, where L's symmetric part is not below the clamp, and the
+   gradients corrected with it; elsewhere the symmetric clamped inverse the isotropic scheme uses */
+static void FullInverse(const CsphFullL *raw, PetscReal emin, CsphGrad *out, const CsphGrad *sums, CsphFullL *inv)
+{
+#if CSPH_DIM == 2
+  const PetscReal *L = raw->L, det = L[0] * L[3] - L[1] * L[2];
+  const PetscReal  m = 0.5 * (L[0] + L[3]), s = 0.5 * (L[1] + L[2]);
+  const PetscReal  l2 = m - PetscSqrtReal(0.25 * PetscSqr(L[0] - L[3]) + s * s);
+  if (l2 >= emin && det > 0) {
+    inv->L[0] = L[3] / det, inv->L[1] = -L[1] / det, inv->L[2] = -L[2] / det, inv->L[3] = L[0] / det;
+    for (int q = 0; q < CSPH_NQ; q++)
+      for (int a = 0; a < 2; a++) out->g[q][a] = inv->L[2 * a] * sums->g[q][0] + inv->L[2 * a + 1] * sums->g[q][1];
+    return;
+  }
+#else
+  (void)raw, (void)emin, (void)sums;
+#endif
+  for (int c = 0; c < CSPH_NSYM; c++)
+    inv->L[CsphSymRow(c) * CSPH_DIM + CsphSymCol(c)] = inv->L[CsphSymCol(c) * CSPH_DIM + CsphSymRow(c)] = out->Li[c];
+}
+
 PetscErrorCode CsphRHSGradients(CsphRHS *r)
 {
   const CsphRecords *rec   = &r->rec;
@@ -78,6 +110,8 @@ PetscErrorCode CsphRHSGradients(CsphRHS *r)
   ctx.ss    = r->ss;
   ctx.sg    = r->sgs;
   ctx.as    = r->as;
+  ctx.lf    = r->ph->h_aniso > 1.0 && r->ph->aniso_form == 1 ? r->ls : NULL;
+  if (ctx.lf) PetscCall(PetscArrayzero(r->ls, rec->n));
   if (solid) {
     PetscCall(PetscArrayzero(r->sgs, rec->n));
     CsphCellWalk(&r->cl, r->ps, PairGradSolid, &ctx);
@@ -90,6 +124,7 @@ PetscErrorCode CsphRHSGradients(CsphRHS *r)
     CsphGrad       *out = &r->gu[i];
     CsphSymInverseClamped(raw->Li, r->ph->kgc_eig_min, out->Li);
     for (int q = 0; q < CSPH_NQ; q++) CsphSymMult(out->Li, raw->g[q], out->g[q]);
+    if (ctx.lf) FullInverse(&r->ls[k], r->ph->kgc_eig_min, out, raw, &r->lu[i]);
     if (solid)
       for (int c = 0; c < CSPH_NSYM; c++) CsphSymMult(out->Li, r->sgs[k].g[c], r->sgu[i].g[c]);
   }
@@ -97,6 +132,7 @@ PetscErrorCode CsphRHSGradients(CsphRHS *r)
   PetscCall(PetscLogEventBegin(r->ev.halo, 0, 0, 0, 0));
   PetscCall(CsphHaloGrad(r->halo, r->gu, sizeof(CsphGrad)));
   if (solid) PetscCall(CsphHaloGrad(r->halo, r->sgu, sizeof(CsphStressGrad)));
+  if (ctx.lf) PetscCall(CsphHaloGrad(r->halo, r->lu, sizeof(CsphFullL)));
   PetscCall(PetscLogEventEnd(r->ev.halo, 0, 0, 0, 0));
   for (PetscInt m = rec->nown + rec->nhalo; m < rec->n; m++) {
     r->gu[m]               = r->gu[rec->msrc[m]];
@@ -106,9 +142,14 @@ PetscErrorCode CsphRHSGradients(CsphRHS *r)
       r->sgu[m] = r->sgu[rec->msrc[m]];
       CsphStressGradReflect(&r->sgu[m], rec->mdim[m], noslip);
     }
+    if (ctx.lf) {
+      r->lu[m] = r->lu[rec->msrc[m]];
+      CsphParityReflect(CSPH_PARITY_TENSOR, rec->mdim[m], r->lu[m].L);
+    }
   }
   for (PetscInt k = 0; k < rec->n; k++) r->gs[k] = r->gu[r->cl.order[k]];
   for (PetscInt k = 0; k < rec->n && solid; k++) r->sgs[k] = r->sgu[r->cl.order[k]];
+  for (PetscInt k = 0; k < rec->n && ctx.lf; k++) r->ls[k] = r->lu[r->cl.order[k]];
   PetscCall(PetscLogEventEnd(r->ev.grad, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -6,6 +6,7 @@ const char *CsphStrainNames[]     = {"contact", "split", NULL};
 const char *CsphAxisEnergyNames[] = {"blend", "exchange", NULL};
 const char *CsphCapWeightNames[]  = {"own", "held", NULL};
 const char *CsphContactZNames[]   = {"reconstructed", "own", NULL};
+const char *CsphAnisoFormNames[]  = {"pairline", "gradient", NULL};
 
 PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
 {
@@ -120,10 +121,16 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
   PetscCall(
     CsphOptionsReal("-csph_h_aniso",
                     "Experimental: a fluid's kernel is an ellipse with the axes of the deformation gradient F it "
-                    "integrates (ASPH, its W' along the pair line): semi-axes eta sqrt(S) (s1/s2)^(+-1/2) of F's "
+                    "integrates (ASPH; -csph_h_aniso_form): semi-axes eta sqrt(S) (s1/s2)^(+-1/2) of F's "
                     "singular values s1 >= s2, the ratio "
                     "at most this value (1: off; 2-D builds; needs the correction: docs/method-notes.md 7g)",
                     1.0, &ph->h_aniso, CSPH_RANGE(1.0, 64.0, PETSC_FALSE, PETSC_FALSE), NULL));
+  ph->aniso_form = 0;
+  PetscCall(CsphOptionsChoice("-csph_h_aniso_form",
+                              "Experimental: -csph_h_aniso's pairs take the elliptic kernel's W' along the pair line "
+                              "(pairline) or its true gradient with a full, non-symmetric correction matrix (gradient; "
+                              "docs/method-notes.md 7g)",
+                              CsphAnisoFormNames, &ph->aniso_form, NULL));
   CsphRequire(comm, ph->h_aniso == 1.0 || (ph->correction == CSPH_CORR_KGC && ph->h_stretch == 1.0 && CSPH_DIM == 2),
               "-csph_h_aniso: %g needs -csph_correction kgc, a 2-D build and -csph_h_stretch 1", (double)ph->h_aniso);
   CsphRequire(comm, ph->h_stretch == 1.0 || CsphPhysicsGradients(ph),

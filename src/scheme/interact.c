@@ -35,6 +35,7 @@ typedef struct {
   CsphSolidAcc         *sacc;     /* ... velocity-gradient accumulators */
   const CsphStressGrad *sg;       /* ... stress gradients (MUSCL) */
   const CsphAnisoPart  *as;       /* -csph_h_aniso: inverse smoothing tensors per sorted record (NULL: isotropic) */
+  const CsphFullL      *ls;       /* ... -csph_h_aniso_form gradient: full L^-1 per sorted record (NULL: symmetric) */
 } ForceCtx;
 
 static inline const CsphMaterialPair *MaterialPair(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b)
@@ -63,6 +64,16 @@ static inline PetscBool SelfImage(const ForceCtx *ctx, const CsphPart *a, const 
 static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal d, PetscReal hab)
 {
   return self ? CsphKernelGradSelfImage(ctx->kt, ctx->sigma, d, hab) : CsphKernelGrad(ctx->kt, ctx->sigma, d, hab);
+}
+
+/* y = (A + B)/2 x for row-major A, B (-csph_h_aniso_form gradient) */
+static inline void FullMean(const PetscReal A[CSPH_DIM * CSPH_DIM], const PetscReal B[CSPH_DIM * CSPH_DIM],
+                            const PetscReal x[CSPH_DIM], PetscReal y[CSPH_DIM])
+{
+  for (int a = 0; a < CSPH_DIM; a++) {
+    y[a] = 0.0;
+    for (int b = 0; b < CSPH_DIM; b++) y[a] += 0.5 * (A[a * CSPH_DIM + b] + B[a * CSPH_DIM + b]) * x[b];
+  }
 }
 
 /* The isotropic h of the same area (volume) as the pair's ellipse: det(G)^(-1/dim) */
@@ -407,7 +418,10 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
   for (int k = 0; k < CSPH_DIM; k++) e[k] = dx[k] / d;
   /* the elliptic kernel's W' along e_ab; a particle's pair with its own image keeps the isotropic wall law at the
      ellipse's mean h */
-  if (ctx->as && !self) {
+  if (ctx->ls && !self) {
+    gw = CsphAnisoGradTrue(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, e);
+    if (gw == 0.0) return;
+  } else if (ctx->as && !self) {
     gw = CsphAnisoGrad(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, d);
     if (gw == 0.0) return; /* outside the ellipse, inside the circle of its long axis the search used */
   } else gw = GradWPair(ctx, self, d, ctx->as ? AnisoMeanH(ctx->as[i].G, ctx->as[j].G) : hab);
@@ -442,6 +456,7 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
     PetscReal        Lab[CSPH_NSYM], m[CSPH_DIM];
     for (int c = 0; c < CSPH_NSYM; c++) Lab[c] = 0.5 * (La[c] + Lb[c]);
     CsphSymMult(Lab, e, m);
+    if (ctx->ls) FullMean(ctx->ls[i].L, ctx->ls[j].L, e, m);
     for (int k = 0; k < CSPH_DIM; k++) n[k] = -m[k];
   }
   /* solids: the normal stress joins the pressure of each side (reconstructed above with MUSCL) */
@@ -505,8 +520,12 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
     const PetscReal  Zl = l.Z, Zr = r.Z; /* the impedances the contact solution used */
     PetscReal        na[CSPH_DIM], nb[CSPH_DIM];
     CsphSymMult(La, e, na);
-    for (int k = 0; k < CSPH_DIM; k++) na[k] = -na[k];
     CsphSymMult(Lb, e, nb);
+    if (ctx->ls) {
+      FullMean(ctx->ls[i].L, ctx->ls[i].L, e, na);
+      FullMean(ctx->ls[j].L, ctx->ls[j].L, e, nb);
+    }
+    for (int k = 0; k < CSPH_DIM; k++) na[k] = -na[k];
     if (solid) {
       GradAdd(&ctx->sacc[i], ca, us, a->u, na);
       GradAdd(&ctx->sacc[j], cb, us, b->u, nb);
@@ -602,6 +621,7 @@ PetscErrorCode CsphRHSPairs(CsphRHS *r)
   ctx.sacc     = r->sacc;
   ctx.sg       = r->sgs;
   ctx.as       = r->as;
+  ctx.ls       = ph->h_aniso > 1.0 && ph->aniso_form == 1 ? r->ls : NULL;
   if (r->L->nstress > 0) {
     const PetscBool muscl = (PetscBool)(ph->reconstruction == CSPH_RECON_MUSCL);
     const PetscBool kgc   = (PetscBool)(ph->correction == CSPH_CORR_KGC);
