@@ -32,6 +32,8 @@ PETSC_EXTERN const char *CsphCapWeightNames[];
 /* -csph_contact_impedance: rho c of the reconstructed states or of the two particles */
 typedef enum { CSPH_CONTACT_Z_RECONSTRUCTED, CSPH_CONTACT_Z_OWN } CsphContactZ;
 PETSC_EXTERN const char *CsphContactZNames[];
+/* -csph_h_aniso_form: the elliptic kernel's W' along the pair line, or its true gradient with a full L */
+typedef enum { CSPH_ANISO_PAIRLINE, CSPH_ANISO_GRADIENT } CsphAnisoForm;
 PETSC_EXTERN const char *CsphAnisoFormNames[];
 
 typedef struct {
@@ -50,7 +52,7 @@ typedef struct {
   PetscInt            contact_z;    /* -csph_contact_impedance (CsphContactZ) */
   PetscReal           h_stretch;    /* -csph_h_stretch: largest factor on h for a stretched fluid lattice (1: off) */
   PetscReal           h_aniso;      /* -csph_h_aniso: largest axis ratio of a fluid's elliptic kernel (1: off) */
-  PetscInt            aniso_form;   /* -csph_h_aniso_form: 0 W' along e_ab, 1 the true gradient with a full L */
+  PetscInt            aniso_form;   /* -csph_h_aniso_form (CsphAnisoForm) */
   CsphAxisEnergy      axis_energy;
   PetscReal           axis_background; /* < 0: the lowest pressure of the state, at least 0 */
   PetscReal           dual_eta;

@@ -45,7 +45,7 @@ typedef struct {
   CsphSolidAcc   *sacc;      /* ... accumulators in sorted order */
   CsphStressGrad *sgu, *sgs; /* ... stress gradients (MUSCL), unsorted and cell-sorted */
   CsphAnisoPart  *au, *as;   /* -csph_h_aniso only: per record (creation order, then cell-sorted) */
-  CsphFullL      *lu, *ls;   /* ... with -csph_h_aniso_gradient true: L^-1 unsorted and cell-sorted */
+  CsphFullL      *lu, *ls; /* ... -csph_h_aniso_form gradient only: L^-1 unsorted and cell-sorted (NULL: L symmetric) */
   CsphCellList    cl;
   PetscReal       hmax;           /* largest h of the evaluation, over all ranks */
   PetscReal       pbg;            /* background pressure of the near-axis zone's axial force (-csph_axis_background) */

@@ -25,20 +25,22 @@ static inline void PairGradAny(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
   CsphGrad       *ga = &ctx->g[i], *gb = &ctx->g[j];
 
   const PetscReal d = PetscSqrtReal(r2), q = d / hab;
-  const PetscReal gw = ctx->as
-                         ? CsphAnisoGrad(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, d) / d
-                         : ctx->sigma * CsphKerneldWq(ctx->kt, q) / (CsphHPowGrad(hab) * d); /* grad_a W = gw dx */
-  if (gw == 0.0) return; /* -csph_h_aniso: outside the ellipse */
-  for (int k = 0; k < CSPH_DIM; k++) g[k] = gw * dx[k];
   if (ctx->lf) { /* the true gradient: L = sum S grad W (x) (x_b - x_a) is not symmetric */
     PetscReal       e[CSPH_DIM];
     const PetscReal gt = CsphAnisoGradTrue(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, e);
+    if (gt == 0.0) return; /* outside the ellipse */
     for (int k = 0; k < CSPH_DIM; k++) g[k] = gt * e[k];
     for (int m = 0; m < CSPH_DIM; m++)
       for (int k = 0; k < CSPH_DIM; k++) {
         ctx->lf[i].L[m * CSPH_DIM + k] -= Sb * g[m] * dx[k];
         ctx->lf[j].L[m * CSPH_DIM + k] -= Sa * g[m] * dx[k];
       }
+  } else {
+    const PetscReal gw = ctx->as
+                           ? CsphAnisoGrad(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, d) / d
+                           : ctx->sigma * CsphKerneldWq(ctx->kt, q) / (CsphHPowGrad(hab) * d); /* grad_a W = gw dx */
+    if (gw == 0.0) return; /* -csph_h_aniso: outside the ellipse */
+    for (int k = 0; k < CSPH_DIM; k++) g[k] = gw * dx[k];
   }
   /* (x_b - x_a) = -dx; L += S grad W (x) (x_b - x_a); both particles get the same form */
   for (int c = 0; c < CSPH_NSYM; c++) l[c] = -g[CsphSymRow(c)] * dx[CsphSymCol(c)];
@@ -110,7 +112,7 @@ PetscErrorCode CsphRHSGradients(CsphRHS *r)
   ctx.ss    = r->ss;
   ctx.sg    = r->sgs;
   ctx.as    = r->as;
-  ctx.lf    = r->ph->h_aniso > 1.0 && r->ph->aniso_form == 1 ? r->ls : NULL;
+  ctx.lf    = r->ls;
   if (ctx.lf) PetscCall(PetscArrayzero(r->ls, rec->n));
   if (solid) {
     PetscCall(PetscArrayzero(r->sgs, rec->n));

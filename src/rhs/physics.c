@@ -122,10 +122,10 @@ PetscErrorCode CsphPhysicsSetFromOptions(MPI_Comm comm, CsphPhysics *ph)
     CsphOptionsReal("-csph_h_aniso",
                     "Experimental: a fluid's kernel is an ellipse with the axes of the deformation gradient F it "
                     "integrates (ASPH; -csph_h_aniso_form): semi-axes eta sqrt(S) (s1/s2)^(+-1/2) of F's "
-                    "singular values s1 >= s2, the ratio "
-                    "at most this value (1: off; 2-D builds; needs the correction: docs/method-notes.md 7g)",
+                    "singular values s1 >= s2, the ratio at most this value (1: off; 2-D builds; needs the "
+                    "correction: docs/method-notes.md 7g)",
                     1.0, &ph->h_aniso, CSPH_RANGE(1.0, 64.0, PETSC_FALSE, PETSC_FALSE), NULL));
-  ph->aniso_form = 0;
+  ph->aniso_form = CSPH_ANISO_PAIRLINE;
   PetscCall(CsphOptionsChoice("-csph_h_aniso_form",
                               "Experimental: -csph_h_aniso's pairs take the elliptic kernel's W' along the pair line "
                               "(pairline) or its true gradient with a full, non-symmetric correction matrix (gradient; "

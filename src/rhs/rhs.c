@@ -61,7 +61,8 @@ PetscErrorCode CsphRHSDestroy(CsphRHS *r)
   PetscCall(PetscFree2(r->ps, r->acc));
   PetscCall(PetscFree2(r->gu, r->gs));
   PetscCall(PetscFree5(r->su, r->ss, r->sacc, r->sgu, r->sgs));
-  PetscCall(PetscFree4(r->au, r->as, r->lu, r->ls));
+  PetscCall(PetscFree2(r->au, r->as));
+  PetscCall(PetscFree2(r->lu, r->ls));
   PetscCall(CsphCellListDestroy(&r->cl));
   r->cap = 0;
   PetscFunctionReturn(0);
@@ -86,8 +87,11 @@ static PetscErrorCode Reserve(CsphRHS *r, PetscInt n, PetscInt nall)
     PetscCall(PetscFree5(r->su, r->ss, r->sacc, r->sgu, r->sgs));
     if (r->L->nstress > 0)
       PetscCall(PetscMalloc5(r->cap, &r->su, r->cap, &r->ss, r->cap, &r->sacc, r->cap, &r->sgu, r->cap, &r->sgs));
-    PetscCall(PetscFree4(r->au, r->as, r->lu, r->ls));
-    if (r->ph->h_aniso > 1.0) PetscCall(PetscMalloc4(r->cap, &r->au, r->cap, &r->as, r->cap, &r->lu, r->cap, &r->ls));
+    PetscCall(PetscFree2(r->au, r->as));
+    PetscCall(PetscFree2(r->lu, r->ls));
+    if (r->ph->h_aniso > 1.0) PetscCall(PetscMalloc2(r->cap, &r->au, r->cap, &r->as));
+    if (r->ph->h_aniso > 1.0 && r->ph->aniso_form == CSPH_ANISO_GRADIENT)
+      PetscCall(PetscMalloc2(r->cap, &r->lu, r->cap, &r->ls));
   }
   PetscFunctionReturn(0);
 }

@@ -416,14 +416,13 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
   PetscReal       ql[CSPH_NQ], qr[CSPH_NQ], e[CSPH_DIM], n[CSPH_DIM], ca, cb, ea, eb, Ps, Us, gw;
 
   for (int k = 0; k < CSPH_DIM; k++) e[k] = dx[k] / d;
-  /* the elliptic kernel's W' along e_ab; a particle's pair with its own image keeps the isotropic wall law at the
-     ellipse's mean h */
-  if (ctx->ls && !self) {
-    gw = CsphAnisoGradTrue(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, e);
+  /* -csph_h_aniso: the elliptic kernel's true gradient (e its direction) or its W' along e_ab, 0 outside the ellipse
+     (inside the circle of its long axis the search used); a particle's pair with its own image keeps the isotropic
+     wall law at the ellipse's mean h */
+  if (ctx->as && !self) {
+    gw = ctx->ls ? CsphAnisoGradTrue(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, e)
+                 : CsphAnisoGrad(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, d);
     if (gw == 0.0) return;
-  } else if (ctx->as && !self) {
-    gw = CsphAnisoGrad(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, d);
-    if (gw == 0.0) return; /* outside the ellipse, inside the circle of its long axis the search used */
   } else gw = GradWPair(ctx, self, d, ctx->as ? AnisoMeanH(ctx->as[i].G, ctx->as[j].G) : hab);
   for (int k = 0; k < CSPH_DIM; k++) {
     n[k]             = -e[k];
@@ -455,8 +454,8 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
     const PetscReal *La = ctx->gs[i].Li, *Lb = ctx->gs[j].Li;
     PetscReal        Lab[CSPH_NSYM], m[CSPH_DIM];
     for (int c = 0; c < CSPH_NSYM; c++) Lab[c] = 0.5 * (La[c] + Lb[c]);
-    CsphSymMult(Lab, e, m);
     if (ctx->ls) FullMean(ctx->ls[i].L, ctx->ls[j].L, e, m);
+    else CsphSymMult(Lab, e, m);
     for (int k = 0; k < CSPH_DIM; k++) n[k] = -m[k];
   }
   /* solids: the normal stress joins the pressure of each side (reconstructed above with MUSCL) */
@@ -519,11 +518,12 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
     const PetscReal *La = ctx->gs[i].Li, *Lb = ctx->gs[j].Li;
     const PetscReal  Zl = l.Z, Zr = r.Z; /* the impedances the contact solution used */
     PetscReal        na[CSPH_DIM], nb[CSPH_DIM];
-    CsphSymMult(La, e, na);
-    CsphSymMult(Lb, e, nb);
     if (ctx->ls) {
       FullMean(ctx->ls[i].L, ctx->ls[i].L, e, na);
       FullMean(ctx->ls[j].L, ctx->ls[j].L, e, nb);
+    } else {
+      CsphSymMult(La, e, na);
+      CsphSymMult(Lb, e, nb);
     }
     for (int k = 0; k < CSPH_DIM; k++) na[k] = -na[k];
     if (solid) {
@@ -621,7 +621,7 @@ PetscErrorCode CsphRHSPairs(CsphRHS *r)
   ctx.sacc     = r->sacc;
   ctx.sg       = r->sgs;
   ctx.as       = r->as;
-  ctx.ls       = ph->h_aniso > 1.0 && ph->aniso_form == 1 ? r->ls : NULL;
+  ctx.ls       = r->ls;
   if (r->L->nstress > 0) {
     const PetscBool muscl = (PetscBool)(ph->reconstruction == CSPH_RECON_MUSCL);
     const PetscBool kgc   = (PetscBool)(ph->correction == CSPH_CORR_KGC);
