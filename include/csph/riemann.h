@@ -62,7 +62,8 @@ static inline void CsphShockImpedance(CsphContactState *l, CsphContactState *r, 
     const PetscReal dF = Zl + 2 * al * pl + Zr + 2 * ar * pr; /* -F'(u) */
     if (!(dF > CSPH_Z_TINY)) break;
     const PetscReal du = F / dF;
-    if (PetscIsInfOrNanReal(u + du)) break;
+    if (!(PetscAbsReal(u + du) <= PETSC_MAX_REAL))
+      break; /* inf or NaN (PetscIsInfOrNanReal: two calls into the library) */
     u += du;
     if (PetscAbsReal(du) <= 1e-8 * (vs + PetscAbsReal(u)) + 1e-300) break;
   }

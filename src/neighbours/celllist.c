@@ -214,10 +214,50 @@ static const PetscInt HalfStencil[NHALF][3] = {{1, 0, 0},  {-1, 1, 0}, {0, 1, 0}
                                                {-1, 1, 1}, {0, 1, 1},  {1, 1, 1}};
 #endif
 
+/* The box of the records of each cell and their largest h (2 DIM + 1 reals per cell), for CellOutOfReach */
+#define BOX_STRIDE (2 * CSPH_DIM + 1)
+static PetscReal *CellBoxes(const CsphCellList *cl, PetscInt off, const PetscReal *pt, PetscInt ncell, PetscBool large)
+{
+  PetscReal *box = (PetscReal *)malloc(sizeof(PetscReal) * BOX_STRIDE * (size_t)PetscMax(ncell, 1));
+  if (!box) return NULL;
+  for (PetscInt c = 0; c < ncell; c++) {
+    PetscReal *b = &box[BOX_STRIDE * c];
+    for (int d = 0; d < CSPH_DIM; d++) b[d] = PETSC_MAX_REAL, b[CSPH_DIM + d] = -PETSC_MAX_REAL;
+    b[2 * CSPH_DIM] = 0.0;
+    for (PetscInt j = off + cl->start[c]; j < off + cl->start[c + 1]; j++) {
+      const PetscReal *q = &pt[PT_STRIDE * j];
+      if (large && q[CSPH_DIM] > cl->hlarge) continue;
+      for (int d = 0; d < CSPH_DIM; d++) b[d] = PetscMin(b[d], q[d]), b[CSPH_DIM + d] = PetscMax(b[CSPH_DIM + d], q[d]);
+      b[2 * CSPH_DIM] = PetscMax(b[2 * CSPH_DIM], q[CSPH_DIM]);
+    }
+  }
+  return box;
+}
+/* Whether no record of the cell whose box is b can pair with record a: the distance from a to the box is at least
+   h_a + the cell's largest h, so every candidate fails r2 < 4 hab^2 (the gap to the box is, in floating point too,
+   no larger than |x_a - x_b| along each axis; the factor covers the rounding of 4 hab^2). Skipping such cells leaves
+   the pair list, and its order, as it was; a 3-D cell of side 2 h_max held only about one in seven of the
+   candidates it was tested against. */
+static inline PetscBool CellOutOfReach(const PetscReal *b, const PetscReal *a)
+{
+  PetscReal g2 = 0.0;
+  for (int d = 0; d < CSPH_DIM; d++) {
+    const PetscReal g = PetscMax(PetscMax(b[d] - a[d], a[d] - b[CSPH_DIM + d]), 0.0);
+    g2 += g * g;
+  }
+  const PetscReal R = a[CSPH_DIM] + b[2 * CSPH_DIM];
+  return (PetscBool)(g2 > R * R * (1.0 + 1e-10));
+}
+
 static void WalkGrid(const CsphCellList *cl, PetscInt off, const PetscReal *pt, PairSink *s, PetscBool large)
 {
   PetscInt ncell = 1;
   for (int d = 0; d < CSPH_DIM; d++) ncell *= cl->nc[d];
+  PetscReal *box = CellBoxes(cl, off, pt, ncell, large);
+  if (!box) {
+    s->failed = 1;
+    return;
+  }
   for (PetscInt c = 0; c < ncell; c++) {
     const PetscInt i0 = off + cl->start[c], i1 = off + cl->start[c + 1];
     if (i0 == i1) continue;
@@ -234,9 +274,13 @@ static void WalkGrid(const CsphCellList *cl, PetscInt off, const PetscReal *pt, 
         ok               = j >= 0 && j < cl->nc[d];
         cn               = cn * cl->nc[d] + j;
       }
-      if (ok) CellPairs(pt, i0, i1, off + cl->start[cn], off + cl->start[cn + 1], PETSC_FALSE, s, large, cl->hlarge);
+      if (!ok || cl->start[cn] == cl->start[cn + 1]) continue;
+      for (PetscInt i = i0; i < i1; i++)
+        if (!CellOutOfReach(&box[BOX_STRIDE * cn], &pt[PT_STRIDE * i]))
+          CellPairs(pt, i, i + 1, off + cl->start[cn], off + cl->start[cn + 1], PETSC_FALSE, s, large, cl->hlarge);
     }
   }
+  free(box);
 }
 
 /* Every pair once: the grid (cells of side support hlarge) for the pairs of two ordinary
