@@ -191,17 +191,26 @@ add_test(NAME compaction COMMAND ${PY} ${SRC}/test/check_compaction.py $<TARGET_
 
 # a short free-air blast (issue 15): 1 kg TNT in r-z reduced to 1.2 m, one gauge at Z = 1 on the 45-degree
 # ray; the run must finish (it failed at 1.03 ms before the near-axis fixes of docs/method-notes.md 16)
-# and the gauge report arrival, peak and impulse. Peak measured -40.0 % against Kingery-Bulmash at this
-# size with the defaults of 2026-12-24 (-49.5 % before them; 2.8 particles per charge radius; the issue's
-# 15 % is scripts/blast's goal at finer sizes): the
-# 50 % bound guards the magnitude, not that goal (-42 ... -50 % with dx changed by 1.3 %: the sampled peak of a
+# and the gauge report arrival, peak and impulse. Peak measured -34.3 % against Kingery-Bulmash at this
+# size with the defaults of 2026-12-24 and the nearest-particle reading (-40.0 % with the Shepard reading, whose
+# peak was a later hump of the fireball's large particles, not the front; -49.5 % before those defaults; 2.8
+# particles per charge radius; the issue's 15 % is scripts/blast's goal at finer sizes): the 50 % bound guards
+# the magnitude, not that goal (-42 ... -50 % with dx changed by 1.3 % under Shepard: the sampled peak of a
 # front three spacings wide)
 add_test(NAME blast_gauge COMMAND ${PY} ${SRC}/test/check_blast.py $<TARGET_FILE:csph_exe>
          ${SRC}/cases/blast_free_air.opts ${CMAKE_BINARY_DIR}/test-output/blast_gauge 0.5)
 
 # the same blast across the graded lattice (issue 15, item 3): a gauge in the uniform core and one past
 # R0 (local spacing 1.18 dx) against the uniform lattice; the core's peak must agree to 1e-3 (measured
-# 4e-5: nothing comes back from the seam), the outer one within the issue's 5 % (measured -2.5 %)
+# 1.3e-6: nothing comes back from the seam), the outer one within the issue's 5 % (measured -0.07 %; -2.5 % with
+# the Shepard reading)
+# the gauges' nearest-particle reading reduces the smallest distance over ranks first: the reduced blast's
+# gauges.csv (two gauges, 1072 readings) byte-identical on 1 and 3 ranks, besides the particle states
+add_test(NAME ranks_blast_gauges COMMAND ${SRC}/test/check_ranks.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/blast_free_air.opts
+         ${CMAKE_BINARY_DIR}/test-output/ranks_blast_gauges 1 3 -- -csph_dx 0.01875 -csph_gauges
+         0.35355,0.35355,0.70711,0.70711 -csph_t_end 1.2e-3 -csph_domain 0,1.2,0,1.2 -csph_body1_box 0,1.2,0,1.2)
+set_tests_properties(ranks_blast_gauges PROPERTIES ENVIRONMENT "${MPIRUN_ENV}")
+
 add_test(NAME graded_blast COMMAND ${PY} ${SRC}/test/check_graded_blast.py $<TARGET_FILE:csph_exe>
          ${SRC}/cases/blast_free_air.opts ${CMAKE_BINARY_DIR}/test-output/graded_blast 0.05)
 

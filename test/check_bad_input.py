@@ -107,7 +107,8 @@ rows += [(list(JWL) + ["-csph_material_gas_burn_pcj", "1e12"], "-csph_material_g
          (["-csph_material_gas_eos", "jwl", "-csph_material_gas_burn_point"], "-csph_material_gas_burn_point", 1, True),
          (["-csph_gauges", "0.1,0.01,0.2"], "-csph_gauges", 1, True),
          (["-csph_gauges", "0.1,inf"], "-csph_gauges", 1, True),
-         (["-csph_gauges"], "-csph_gauges", 1, True)]
+         (["-csph_gauges"], "-csph_gauges", 1, True),
+         (["-csph_gauges", "0.1,0.01", "-csph_gauge_reading", "linear"], "-csph_gauge_reading", 1, True)]
 for what in ["nan", "inf", "word", "bare"]:
     rows.append((["-csph_gauge_p0"] + ([BAD[what]] if BAD[what] else []), "-csph_gauge_p0", 1, True))
 # strength parameters (issue 12): each number of each model, a solid without its modulus, an

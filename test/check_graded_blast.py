@@ -5,7 +5,8 @@
 edge of shell 55, 0.6 (33/32)^23 m), gauges on the 45-degree ray inside the core (R = 0.5 m) and past
 R0 (R = 1 m, local spacing 1.18 dx). Checks that both finish, that the core gauge's peak is the same on
 both (1e-3: nothing comes back from the seam) and that the outer gauge's peak on the graded lattice is
-within TOLERANCE (relative) of the uniform one's (the issue's 5 %; measured -2.5 %: the coarser spacing).
+within TOLERANCE (relative) of the uniform one's (the issue's 5 %; measured -0.07 % with the nearest-particle
+reading, -2.5 % with the Shepard one: the coarser spacing).
 Usage: check_graded_blast.py CSPH_EXE CASE OUTDIR TOLERANCE [extra csph options]"""
 import json
 import math

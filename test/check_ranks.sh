@@ -2,7 +2,8 @@
 # Runs a case on each given rank count. The particle states must be bit-identical (the pair loop
 # visits every particle's pairs in a rank-independent order, docs/method-notes.md), so the final
 # snapshots must agree exactly; the diagnostics totals are global sums whose order depends on
-# the decomposition, so they must agree to round-off (relative 1e-12; measured 4e-14).
+# the decomposition, so they must agree to round-off (relative 1e-12; measured 4e-14). A run with gauges must
+# write the same gauges.csv on every rank count.
 # Usage: check_ranks.sh EXE CASE OUTDIR N1 N2 ... [-- extra csph options]
 set -euo pipefail
 exe=$1; case=$2; out=$3; shift 3
@@ -42,5 +43,13 @@ for n in ns[1:]:
     d = max(float(np.max(np.abs(a[k][:] - b[k][:]))) for k in ["position", "velocity", "density", "pressure", "internal_energy", "h"] + [k for k in ("stress", "plastic_strain") if k in a])
     print(f"ranks {ns[0]} vs {n}: largest difference of any particle field in {last}: {d:.3e}")
     bit = bit and d == 0.0
+# gauges: the readings of the nearest particle (or Shepard sums of the same particles) must not depend on the ranks
+import os
+if os.path.exists(f"{out}/n{ns[0]}/gauges.csv"):
+    g0 = open(f"{out}/n{ns[0]}/gauges.csv").read()
+    for n in ns[1:]:
+        same = open(f"{out}/n{n}/gauges.csv").read() == g0
+        print(f"ranks {ns[0]} vs {n}: gauges.csv {'identical' if same else 'DIFFERENT'}")
+        bit = bit and same
 sys.exit(0 if worst < 1e-12 and bit else 1)
 PY

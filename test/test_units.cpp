@@ -470,3 +470,47 @@ TEST_CASE("a gauge's positive phase is the one that holds the peak, not the nois
   CHECK(s2.end == -1);
   CHECK(s2.impulse < 50);
 }
+
+TEST_CASE("a gauge reads the Shepard sum or the nearest particle, and a far particle of large h and volume weighs "
+          "only in the sum",
+          "[units][gauges]")
+{
+  // Planar 2-D records (r = 1): four air particles of spacing 0.01 around the gauge at (0, 0), the nearest two at
+  // the same distance (0.004, a tie: their mean is read), h = 0.0135; and one expanded particle 0.05 away with
+  // h = 0.05 and 100 times the volume (a fireball's, which reaches the gauge with its own support of 0.135).
+  CsphKernel k;
+  REQUIRE(CsphKernelFromName(PETSC_COMM_WORLD, "cubic", &k) == 0);
+  std::vector<CsphPart> rec(5);
+  const double          xs[5][2] = {{0.004, 0}, {-0.004, 0}, {0.014, 0}, {-0.014, 0}, {0.05, 0}};
+  const double          P[5]     = {2.0, 4.0, 1.0, 1.0, 50.0};
+  for (int b = 0; b < 5; b++) {
+    PetscMemzero(&rec[b], sizeof(CsphPart));
+    rec[b].x[0] = xs[b][0];
+    rec[b].x[1] = xs[b][1];
+    rec[b].P    = P[b];
+    rec[b].h    = b < 4 ? 0.0135 : 0.05;
+    rec[b].V    = b < 4 ? 1e-4 : 1e-2;
+    rec[b].r    = 1.0;
+  }
+  for (CsphGaugeReading reading : {CSPH_GAUGE_SHEPARD, CSPH_GAUGE_NEAREST}) {
+    CsphGauges g;
+    PetscMemzero(&g, sizeof(g));
+    g.n       = 1;
+    g.reading = reading;
+    g.p0_opt  = 0.0;
+    REQUIRE(CsphGaugesRecord(&g, PETSC_COMM_SELF, &k, 5, rec.data(), 0.0) == 0);
+    if (reading == CSPH_GAUGE_NEAREST) CHECK(g.op[0] == Approx(3.0).epsilon(1e-15)); // the tie's mean, exactly
+    else {
+      // the sum by hand: sum A P W / sum A W with each particle's own h
+      double s = 0, w = 0;
+      for (int b = 0; b < 5; b++) {
+        const double wb = rec[b].V * CsphKernelW(&k, std::fabs(xs[b][0]) / rec[b].h, rec[b].h);
+        s += wb * P[b];
+        w += wb;
+      }
+      CHECK(g.op[0] == Approx(s / w).epsilon(1e-14));
+      CHECK(g.op[0] > 10.0); // the far particle dominates the sum (24.0, against the local 1-4)
+    }
+    CsphGaugesDestroy(&g);
+  }
+}

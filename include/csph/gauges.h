@@ -1,6 +1,7 @@
-/* Pressure gauges: fixed points (-csph_gauges x,y,x,y,...) where the pressure is interpolated after
-   every accepted step (Shepard sum over the particles: p(x) = sum_b A_b P_b W_b / sum_b A_b W_b,
-   A_b the particle's cross-section in r-z, its volume in planar and 3-D), written to
+/* Pressure gauges: fixed points (-csph_gauges x,y,x,y,...) where the pressure is read after every
+   accepted step (-csph_gauge_reading: the pressure of the particle nearest to the point, or the Shepard
+   sum over the particles p(x) = sum_b A_b P_b W_b / sum_b A_b W_b, A_b the particle's cross-section in
+   r-z, its volume in planar and 3-D, W_b with the particle's own h), written to
    <output>/gauges.csv, and summarised per gauge in run.json from the readings: the peak overpressure
    over the gauge's reading at the start of the run (or -csph_gauge_p0), its time, the positive phase
    (the stretch of positive overpressure that holds the peak, its ends where the readings cross zero),
@@ -19,15 +20,22 @@ extern "C" {
 
 #define CSPH_MAX_GAUGES 64
 
+/* How a gauge reads the pressure at its point: the Shepard sum, or the pressure of the particle nearest to it
+   (the value of the particle's own volume, as a finite-volume gauge reads its cell; no kernel smoothing on top of
+   the scheme's own front) */
+typedef enum { CSPH_GAUGE_SHEPARD, CSPH_GAUGE_NEAREST } CsphGaugeReading;
+PETSC_EXTERN const char *CsphGaugeReadingNames[];
+
 typedef struct {
-  PetscInt   n;
-  PetscReal  x[CSPH_MAX_GAUGES][CSPH_DIM];
-  PetscReal  p0_opt; /* -csph_gauge_p0 (< 0: each gauge's first reading) */
-  PetscReal  p0[CSPH_MAX_GAUGES];
-  PetscInt   nrec, cap; /* readings so far */
-  PetscReal *t, *op;    /* their times and overpressures (n per reading) */
-  PetscBool  started;
-  FILE      *csv; /* rank 0 */
+  PetscInt         n;
+  CsphGaugeReading reading; /* -csph_gauge_reading */
+  PetscReal        x[CSPH_MAX_GAUGES][CSPH_DIM];
+  PetscReal        p0_opt; /* -csph_gauge_p0 (< 0: each gauge's first reading) */
+  PetscReal        p0[CSPH_MAX_GAUGES];
+  PetscInt         nrec, cap; /* readings so far */
+  PetscReal       *t, *op;    /* their times and overpressures (n per reading) */
+  PetscBool        started;
+  FILE            *csv; /* rank 0 */
 } CsphGauges;
 
 PETSC_EXTERN PetscErrorCode CsphGaugesSetFromOptions(PetscOptionItems *, MPI_Comm comm, CsphGauges *g);

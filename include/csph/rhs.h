@@ -47,12 +47,10 @@ typedef struct {
   CsphAnisoPart  *au, *as;   /* -csph_h_aniso only: per record (creation order, then cell-sorted) */
   CsphFullL      *lu, *ls; /* ... -csph_h_aniso_form gradient only: L^-1 unsorted and cell-sorted (NULL: L symmetric) */
   CsphCellList    cl;
-  PetscReal      *own_n, *own_m1; /* the kernel sums of OwnSums, gathered by the gradient pass when it runs
-                                     (-csph_volume_relax): sum S W and sum S W (x_b - x_a) per sorted record */
-  PetscReal hmax;                 /* largest h of the evaluation, over all ranks */
-  PetscReal pbg;                  /* background pressure of the near-axis zone's axial force (-csph_axis_background) */
-  PetscReal sl;                   /* the square (cubic) lattice's own kernel sum at h = eta (-csph_volume_relax) */
-  PetscReal slt[CSPH_SL_N];       /* -csph_h_stretch: that sum at h = eta f, f from 1 to the largest factor */
+  PetscReal       hmax;           /* largest h of the evaluation, over all ranks */
+  PetscReal       pbg;            /* background pressure of the near-axis zone's axial force (-csph_axis_background) */
+  PetscReal       sl;             /* the square (cubic) lattice's own kernel sum at h = eta (-csph_volume_relax) */
+  PetscReal       slt[CSPH_SL_N]; /* -csph_h_stretch: that sum at h = eta f, f from 1 to the largest factor */
   /* step context set by the time loop: the state at the start of the step (for the halo-reach
      check) and the time of the stage */
   const PetscReal *x0;

@@ -2,14 +2,20 @@
 #include <csph/gauges.h>
 #include <csph/options.h>
 
+const char *CsphGaugeReadingNames[] = {"shepard", "nearest", NULL};
+
 PetscErrorCode CsphGaugesSetFromOptions(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, CsphGauges *g)
 {
-  PetscReal v[CSPH_MAX_GAUGES * CSPH_DIM];
-  PetscInt  nv = CSPH_MAX_GAUGES * CSPH_DIM;
+  PetscReal v[CSPH_MAX_GAUGES * CSPH_DIM] = {0}; /* (-help shows the first entry) */
+  PetscInt  nv                            = CSPH_MAX_GAUGES * CSPH_DIM;
   PetscBool set;
+  PetscInt  reading = CSPH_GAUGE_NEAREST;
 
   PetscFunctionBegin;
   PetscCall(PetscMemzero(g, sizeof(*g)));
+  PetscCall(CsphOptionsChoice("-csph_gauge_reading", "How a gauge reads the pressure at its point",
+                              CsphGaugeReadingNames, &reading, NULL));
+  g->reading = (CsphGaugeReading)reading;
   PetscCall(CsphOptionsRealArray("-csph_gauges",
                                  CSPH_DIM == 2 ? "Pressure gauges x,y (r,z) of each, into gauges.csv"
                                                : "Pressure gauges x,y,z of each, into gauges.csv",
@@ -40,7 +46,8 @@ PetscErrorCode CsphGaugesPrepare(CsphGauges *g, MPI_Comm comm, const char *outdi
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/gauges.csv", outdir));
   g->csv = fopen(path, "w");
   PetscCheck(g->csv, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot open %s", path);
-  fprintf(g->csv, "# csph pressure gauges (Pa), Shepard-interpolated at these points:");
+  fprintf(g->csv, "# csph pressure gauges (Pa), %s at these points:",
+          g->reading == CSPH_GAUGE_NEAREST ? "the nearest particle's" : "Shepard-interpolated");
   for (PetscInt i = 0; i < n; i++) {
     fprintf(g->csv, " g%" PetscInt_FMT " = (", i);
     for (int d = 0; d < CSPH_DIM; d++) fprintf(g->csv, "%s%.9g", d ? ", " : "", (double)g->x[i][d]);
@@ -52,6 +59,48 @@ PetscErrorCode CsphGaugesPrepare(CsphGauges *g, MPI_Comm comm, const char *outdi
   PetscFunctionReturn(0);
 }
 
+static inline PetscReal Dist2(const PetscReal a[CSPH_DIM], const PetscReal b[CSPH_DIM])
+{
+  PetscReal d[CSPH_DIM];
+  for (int c = 0; c < CSPH_DIM; c++) d[c] = a[c] - b[c];
+  return CsphDot(d, d);
+}
+
+/* -csph_gauge_reading nearest: this rank's sum of the pressures of the particles nearest to gauge i in s[2i] and
+   their count in s[2i + 1] (several at exactly the same distance, as on a lattice symmetric about the gauge's ray:
+   the caller's sums over ranks give their mean). The smallest distance is reduced over ranks first, so the reading
+   does not depend on the rank count. */
+static PetscErrorCode Nearest(const CsphGauges *g, MPI_Comm comm, PetscInt n, const CsphPart *rec, PetscReal *s)
+{
+  PetscReal d2[CSPH_MAX_GAUGES];
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < g->n; i++) d2[i] = PETSC_MAX_REAL;
+  for (PetscInt b = 0; b < n; b++)
+    for (PetscInt i = 0; i < g->n; i++) d2[i] = PetscMin(d2[i], Dist2(g->x[i], rec[b].x));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, d2, g->n, MPIU_REAL, MPIU_MIN, comm));
+  for (PetscInt b = 0; b < n; b++)
+    for (PetscInt i = 0; i < g->n; i++)
+      if (Dist2(g->x[i], rec[b].x) == d2[i]) s[2 * i] += rec[b].P, s[2 * i + 1] += 1.0;
+  PetscFunctionReturn(0);
+}
+
+/* -csph_gauge_reading shepard: this rank's sums of A P W and A W in s[2i], s[2i + 1] (each particle with its own h) */
+static void Shepard(const CsphGauges *g, const CsphKernel *k, PetscInt n, const CsphPart *rec, PetscReal *s)
+{
+  for (PetscInt b = 0; b < n; b++) {
+    const CsphPart *p = &rec[b];
+    const PetscReal A = p->V / p->r, reach = k->support * p->h;
+    for (PetscInt i = 0; i < g->n; i++) {
+      const PetscReal q2 = Dist2(g->x[i], p->x);
+      if (q2 >= reach * reach) continue;
+      const PetscReal w = A * CsphKernelW(k, PetscSqrtReal(q2) / p->h, p->h);
+      s[2 * i] += w * p->P;
+      s[2 * i + 1] += w;
+    }
+  }
+}
+
 PetscErrorCode CsphGaugesRecord(CsphGauges *g, MPI_Comm comm, const CsphKernel *k, PetscInt n, const CsphPart *rec,
                                 PetscReal t)
 {
@@ -60,19 +109,8 @@ PetscErrorCode CsphGaugesRecord(CsphGauges *g, MPI_Comm comm, const CsphKernel *
   PetscFunctionBegin;
   if (!g->n) PetscFunctionReturn(0);
   PetscCall(PetscArrayzero(s, 2 * g->n));
-  for (PetscInt b = 0; b < n; b++) {
-    const CsphPart *p = &rec[b];
-    const PetscReal A = p->V / p->r, reach = k->support * p->h;
-    for (PetscInt i = 0; i < g->n; i++) {
-      PetscReal d[CSPH_DIM];
-      for (int c = 0; c < CSPH_DIM; c++) d[c] = g->x[i][c] - p->x[c];
-      const PetscReal q2 = CsphDot(d, d);
-      if (q2 >= reach * reach) continue;
-      const PetscReal w = A * CsphKernelW(k, PetscSqrtReal(q2) / p->h, p->h);
-      s[2 * i] += w * p->P;
-      s[2 * i + 1] += w;
-    }
-  }
+  if (g->reading == CSPH_GAUGE_NEAREST) PetscCall(Nearest(g, comm, n, rec, s));
+  else Shepard(g, k, n, rec, s);
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, s, 2 * g->n, MPIU_REAL, MPIU_SUM, comm));
   if (g->csv) fprintf(g->csv, "%.9e", (double)t);
   if (g->nrec == g->cap) {
@@ -137,6 +175,7 @@ CsphGaugeSummary CsphGaugesSummarise(const CsphGauges *g, PetscInt i)
 void CsphGaugesJSON(const CsphGauges *g, FILE *f)
 {
   if (!g->n) return;
+  fprintf(f, ",\n  \"gauge_reading\": \"%s\"", CsphGaugeReadingNames[g->reading]);
   fprintf(f, ",\n  \"gauges\": [");
   for (PetscInt i = 0; i < g->n; i++) {
     const CsphGaugeSummary s = CsphGaugesSummarise(g, i);

@@ -13,25 +13,7 @@ typedef struct {
   CsphFullL           *lf; /* ... -csph_h_aniso_form gradient: the raw full L per sorted record (NULL: L symmetric) */
   CsphKernelType       kt;
   PetscReal            sigma;
-  CsphKernel           k;
-  PetscReal           *own_n, *own_m1; /* -csph_volume_relax: the kernel sums of its own-volume density (NULL: not) */
 } GradCtx;
-
-/* The kernel sums of the density of the particles' own volume (src/rhs/rhs.c, OwnSums), gathered here because this
-   walk meets the same pairs in the same order: the sums are those of OwnSums' own walk, bit for bit */
-static inline void OwnAdd(GradCtx *ctx, PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal q,
-                          PetscReal hab)
-{
-  const CsphPart *a = &ctx->ps[i], *b = &ctx->ps[j];
-  const PetscReal w  = ctx->as ? CsphAnisoW(&ctx->k, ctx->as[i].G, ctx->as[j].G, dx) : CsphKernelW(&ctx->k, q, hab);
-  const PetscReal wa = w * b->V / b->r, wb = w * a->V / a->r; /* S_b W for a, S_a W for b, as OwnSums forms them */
-  ctx->own_n[i] += wa;
-  ctx->own_n[j] += wb;
-  for (int d = 0; d < CSPH_DIM; d++) {
-    ctx->own_m1[i * CSPH_DIM + d] -= wa * dx[d];
-    ctx->own_m1[j * CSPH_DIM + d] += wb * dx[d];
-  }
-}
 
 static inline void PairGradAny(PetscInt i, PetscInt j, const PetscReal dx[CSPH_DIM], PetscReal r2, PetscReal hab,
                                void *vctx, PetscBool solid)
@@ -43,7 +25,6 @@ static inline void PairGradAny(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
   CsphGrad       *ga = &ctx->g[i], *gb = &ctx->g[j];
 
   const PetscReal d = PetscSqrtReal(r2), q = d / hab;
-  if (ctx->own_n) OwnAdd(ctx, i, j, dx, q, hab);
   if (ctx->lf) { /* the true gradient: L = sum S grad W (x) (x_b - x_a) is not symmetric */
     PetscReal       e[CSPH_DIM];
     const PetscReal gt = CsphAnisoGradTrue(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, e);
@@ -128,14 +109,10 @@ PetscErrorCode CsphRHSGradients(CsphRHS *r)
   ctx.g     = r->gs;
   ctx.kt    = r->ph->kernel.type;
   ctx.sigma = r->ph->kernel.sigma;
-  ctx.k     = r->ph->kernel;
-  if (r->ph->volume_relax > 0) PetscCall(PetscCalloc2(rec->n, &r->own_n, (size_t)rec->n * CSPH_DIM, &r->own_m1));
-  ctx.own_n  = r->own_n;
-  ctx.own_m1 = r->own_m1;
-  ctx.ss     = r->ss;
-  ctx.sg     = r->sgs;
-  ctx.as     = r->as;
-  ctx.lf     = r->ls;
+  ctx.ss    = r->ss;
+  ctx.sg    = r->sgs;
+  ctx.as    = r->as;
+  ctx.lf    = r->ls;
   if (ctx.lf) PetscCall(PetscArrayzero(r->ls, rec->n));
   if (solid) {
     PetscCall(PetscArrayzero(r->sgs, rec->n));

@@ -63,7 +63,6 @@ PetscErrorCode CsphRHSDestroy(CsphRHS *r)
   PetscCall(PetscFree5(r->su, r->ss, r->sacc, r->sgu, r->sgs));
   PetscCall(PetscFree2(r->au, r->as));
   PetscCall(PetscFree2(r->lu, r->ls));
-  PetscCall(PetscFree2(r->own_n, r->own_m1));
   PetscCall(CsphCellListDestroy(&r->cl));
   r->cap = 0;
   PetscFunctionReturn(0);
@@ -258,7 +257,6 @@ static PetscErrorCode Prepare(CsphRHS *r, const PetscReal *X, PetscBool *ok)
   const PetscInt         zero[CSPH_DIM] = {0};
 
   PetscFunctionBegin;
-  PetscCall(PetscFree2(r->own_n, r->own_m1)); /* the sums of the previous records are stale */
   PetscCall(Reserve(r, n + nh, n + nh));
   PetscCall(PetscArraycpy(r->st, X, (size_t)n * L->bs));
   PetscCall(PetscLogEventBegin(r->ev.halo, 0, 0, 0, 0));
@@ -408,17 +406,11 @@ static PetscErrorCode OwnSums(CsphRHS *r, PetscReal *s, PetscBool *interior)
   OwnCtx          c;
 
   PetscFunctionBegin;
+  PetscCall(PetscCalloc2(r->rec.n, &c.n, (size_t)r->rec.n * CSPH_DIM, &c.m1));
   c.ps = r->ps;
   c.k  = r->ph->kernel;
   c.as = r->as;
-  if (r->own_n) { /* gathered by this evaluation's gradient pass; taken over */
-    c.n      = r->own_n;
-    c.m1     = r->own_m1;
-    r->own_n = r->own_m1 = NULL;
-  } else {
-    PetscCall(PetscCalloc2(r->rec.n, &c.n, (size_t)r->rec.n * CSPH_DIM, &c.m1));
-    CsphCellWalk(&r->cl, r->ps, OwnPair, &c);
-  }
+  CsphCellWalk(&r->cl, r->ps, OwnPair, &c);
   for (PetscInt k = 0; k < r->rec.n; k++) {
     const CsphPart *p = &r->ps[k];
     if (p->src >= n) continue;
