@@ -236,8 +236,9 @@ static PetscReal *CellBoxes(const CsphCellList *cl, PetscInt off, const PetscRea
 /* Whether no record of the cell whose box is b can pair with record a: the distance from a to the box is at least
    h_a + the cell's largest h, so every candidate fails r2 < 4 hab^2 (the gap to the box is, in floating point too,
    no larger than |x_a - x_b| along each axis; the factor covers the rounding of 4 hab^2). Skipping such cells leaves
-   the pair list, and its order, as it was (in 3-D about one candidate in seven was within reach, one in 50 on the
-   dense side of a Sod strip, whose cells are sized for the light side's h). */
+   the pair list, and its order, as it was (in 3-D about one candidate in seven is within reach, by the volumes of
+   the 27 cells and the support; one in 50 on the dense side of a Sod strip, whose cells are sized for the light
+   side's h). */
 static inline PetscBool CellOutOfReach(const PetscReal *b, const PetscReal *a)
 {
   PetscReal g2 = 0.0;
