@@ -19,24 +19,23 @@ typedef struct {
   CsphRiemannFn         rs; /* NULL: the acoustic solver, inlined */
   CsphLimiterFn         lim;
   CsphLimiterKind       limkind;
-  PetscBool             shock;     /* two-shock impedance (CsphShockImpedance) */
-  const CsphMaterials  *mats;      /* per material: shock slope, lowest pressure; pair table */
-  const CsphPart       *rec;       /* the records in their unsorted order (a mirror ghost's source) */
-  const PetscInt       *msrc;      /* mirror ghost -> its source (indices >= nreal) */
-  const PetscInt       *mbc;       /* mirror ghost -> the boundary it mirrors */
-  PetscInt              nreal;     /* owned + halo records; mirror ghosts follow */
-  PetscBool             split;     /* -csph_strain split */
-  PetscReal             gshear;    /* -csph_gas_shear */
-  PetscBool             ownz;      /* -csph_contact_impedance own */
-  PetscBool             exchange;  /* -csph_axis_energy exchange: the scheme's own factor in the zone's energy terms */
-  PetscBool             cartesian; /* planar or 3-D: K = 2, no near-axis zone, no wall r = R */
-  PetscReal             pbg;       /* ... and the background pressure of the zone's axial force */
-  const PetscReal      *rho0;      /* reference densities of the owned + halo records */
-  const CsphSolidPart  *ss;        /* solids: stress and shear impedance per sorted record (NULL: a gas run) */
-  CsphSolidAcc         *sacc;      /* ... velocity-gradient accumulators */
-  const CsphStressGrad *sg;        /* ... stress gradients (MUSCL) */
-  const CsphAnisoPart  *as;        /* -csph_h_aniso: inverse smoothing tensors per sorted record (NULL: isotropic) */
-  const CsphFullL      *ls;        /* ... -csph_h_aniso_form gradient: full L^-1 per sorted record (NULL: symmetric) */
+  PetscBool             shock;    /* two-shock impedance (CsphShockImpedance) */
+  const CsphMaterials  *mats;     /* per material: shock slope, lowest pressure; pair table */
+  const CsphPart       *rec;      /* the records in their unsorted order (a mirror ghost's source) */
+  const PetscInt       *msrc;     /* mirror ghost -> its source (indices >= nreal) */
+  const PetscInt       *mbc;      /* mirror ghost -> the boundary it mirrors */
+  PetscInt              nreal;    /* owned + halo records; mirror ghosts follow */
+  PetscBool             split;    /* -csph_strain split */
+  PetscReal             gshear;   /* -csph_gas_shear */
+  PetscBool             ownz;     /* -csph_contact_impedance own */
+  PetscBool             exchange; /* -csph_axis_energy exchange: the scheme's own factor in the zone's energy terms */
+  PetscReal             pbg;      /* ... and the background pressure of the zone's axial force */
+  const PetscReal      *rho0;     /* reference densities of the owned + halo records */
+  const CsphSolidPart  *ss;       /* solids: stress and shear impedance per sorted record (NULL: a gas run) */
+  CsphSolidAcc         *sacc;     /* ... velocity-gradient accumulators */
+  const CsphStressGrad *sg;       /* ... stress gradients (MUSCL) */
+  const CsphAnisoPart  *as;       /* -csph_h_aniso: inverse smoothing tensors per sorted record (NULL: isotropic) */
+  const CsphFullL      *ls;       /* ... -csph_h_aniso_form gradient: full L^-1 per sorted record (NULL: symmetric) */
 } ForceCtx;
 
 static inline const CsphMaterialPair *MaterialPair(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b)
@@ -120,11 +119,6 @@ static inline PetscReal WallMeanK(const ForceCtx *ctx, const CsphPart *a, const 
 static inline void PairFactors(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscReal gw, PetscReal *ca,
                                PetscReal *cb, PetscReal *ea, PetscReal *eb)
 {
-  if (ctx->cartesian) { /* what follows reduces to this, bit for bit (beta = 0, r = 1); one call less per side */
-    *ea = *ca = b->V * 2.0 * gw;
-    *eb = *cb = a->V * 2.0 * gw;
-    return;
-  }
   const PetscReal Ka = (1.0 - a->beta) * ctx->K(a->r, b->r) + a->beta * 2.0 / b->r;
   const PetscReal Kb = (1.0 - b->beta) * ctx->K(b->r, a->r) + b->beta * 2.0 / a->r;
   PetscReal       Kw;
@@ -602,33 +596,32 @@ PetscErrorCode CsphRHSPairs(CsphRHS *r)
   PetscFunctionBegin;
   PetscCall(PetscLogEventBegin(r->ev.pairs, 0, 0, 0, 0));
   PetscCall(PetscArrayzero(r->acc, r->rec.n));
-  ctx.ps        = r->ps;
-  ctx.gs        = r->gs;
-  ctx.acc       = r->acc;
-  ctx.kt        = ph->kernel.type;
-  ctx.sigma     = ph->kernel.sigma;
-  ctx.K         = ph->pair->K;
-  ctx.lim       = ph->limiter.f;
-  ctx.limkind   = ph->limiter.kind;
-  ctx.rs        = ph->riemann.acoustic ? NULL : ph->riemann.solve;
-  ctx.shock     = ph->riemann.shock;
-  ctx.mats      = &ph->mats;
-  ctx.rec       = r->rec.p;
-  ctx.msrc      = r->rec.msrc;
-  ctx.mbc       = r->rec.mbc;
-  ctx.nreal     = r->rec.nown + r->rec.nhalo;
-  ctx.split     = (PetscBool)(ph->strain == CSPH_STRAIN_SPLIT);
-  ctx.gshear    = ph->gas_shear;
-  ctx.ownz      = (PetscBool)(ph->contact_z == CSPH_CONTACT_Z_OWN);
-  ctx.exchange  = (PetscBool)(ph->scheme.conservative && ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE);
-  ctx.pbg       = r->pbg;
-  ctx.cartesian = (PetscBool)(ph->pair == &CsphSchemeCartesian);
-  ctx.rho0      = r->k.rho0;
-  ctx.ss        = r->ss;
-  ctx.sacc      = r->sacc;
-  ctx.sg        = r->sgs;
-  ctx.as        = r->as;
-  ctx.ls        = r->ls;
+  ctx.ps       = r->ps;
+  ctx.gs       = r->gs;
+  ctx.acc      = r->acc;
+  ctx.kt       = ph->kernel.type;
+  ctx.sigma    = ph->kernel.sigma;
+  ctx.K        = ph->pair->K;
+  ctx.lim      = ph->limiter.f;
+  ctx.limkind  = ph->limiter.kind;
+  ctx.rs       = ph->riemann.acoustic ? NULL : ph->riemann.solve;
+  ctx.shock    = ph->riemann.shock;
+  ctx.mats     = &ph->mats;
+  ctx.rec      = r->rec.p;
+  ctx.msrc     = r->rec.msrc;
+  ctx.mbc      = r->rec.mbc;
+  ctx.nreal    = r->rec.nown + r->rec.nhalo;
+  ctx.split    = (PetscBool)(ph->strain == CSPH_STRAIN_SPLIT);
+  ctx.gshear   = ph->gas_shear;
+  ctx.ownz     = (PetscBool)(ph->contact_z == CSPH_CONTACT_Z_OWN);
+  ctx.exchange = (PetscBool)(ph->scheme.conservative && ph->axis_energy == CSPH_AXIS_ENERGY_EXCHANGE);
+  ctx.pbg      = r->pbg;
+  ctx.rho0     = r->k.rho0;
+  ctx.ss       = r->ss;
+  ctx.sacc     = r->sacc;
+  ctx.sg       = r->sgs;
+  ctx.as       = r->as;
+  ctx.ls       = r->ls;
   if (r->L->nstress > 0) {
     const PetscBool muscl = (PetscBool)(ph->reconstruction == CSPH_RECON_MUSCL);
     const PetscBool kgc   = (PetscBool)(ph->correction == CSPH_CORR_KGC);
