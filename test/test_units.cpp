@@ -2,6 +2,8 @@
 // the self-image gradient law, the state layout, the field table, the deviatoric stress kinematics.
 #include <csph/stress.h>
 #include <csph/gauges.h>
+#include <csph/kernel.h>
+#include <csph/scene.h>
 #include <catch2/catch.hpp>
 #include "helpers.hpp"
 #include <cmath>
@@ -513,4 +515,68 @@ TEST_CASE("a gauge reads the Shepard sum or the nearest particle, and a far part
     }
     CsphGaugesDestroy(&g);
   }
+}
+
+// The graded lattice's shells (docs/method-notes.md 14) square and round: x,y,R0 against x,y,R0,R1,R2 on the
+// full plane, a core of 20 x 20 spacings per quadrant, shells growing 1/20 beyond, the box on the edge of the
+// 37th grown shell. Round shells keep every shell's count and every point's area, so the two lattices hold the
+// same points and areas; the round one's area follows |x| (the square one's |x|_inf: twice as large on the axis
+// as on the diagonal at the same |x|).
+TEST_CASE("graded lattice: round shells keep the count and areas, their areas follow the distance", "[units][graded]")
+{
+  const double R0 = 0.2, B = R0 * std::pow(1.05, 37), a = 1.05;
+  double       ratio[2], sum[2], dev[2], core[2];
+  PetscInt     count[2];
+  for (int round = 0; round < 2; round++) {
+    CsphBody b = {};
+    b.shape    = CSPH_SHAPE_RECT;
+    b.box[0] = b.box[2] = -B, b.box[1] = b.box[3] = B;
+    b.dx       = 0.01;
+    b.grade[2] = R0, b.grade[3] = round ? 0.5 : 0, b.grade[4] = round ? 0.9 : 0;
+    PetscInt   n;
+    PetscReal *p;
+    REQUIRE(CsphBodyLattice(&b, CSPH_LATTICE_SQUARE, &n, &p) == 0);
+    count[round] = n, sum[round] = 0, ratio[round] = 1, dev[round] = core[round] = 0;
+    for (PetscInt i = 0; i < n; i++) sum[round] += p[3 * i + 2];
+    // largest area ratio among points within half a shell of the same |x|, past R0 and short of R1 (round shells)
+    for (PetscInt i = 0; i < n; i++) {
+      const double ri = std::hypot(p[3 * i], p[3 * i + 1]);
+      if (ri < 1.3 * R0 || ri > 0.5) continue;
+      for (PetscInt j = 0; j < n; j++) {
+        const double rj = std::hypot(p[3 * j], p[3 * j + 1]);
+        if (std::fabs(rj - ri) < 0.5 * (a - 1) * ri)
+          ratio[round] = std::fmax(ratio[round], p[3 * j + 2] / p[3 * i + 2]);
+      }
+    }
+    // the kernel sum sum_b A_b W_ab (cubic, h = 1.35 sqrt(A_a)) of the points within |x| < 0.8: the points sit where
+    // their areas say
+    for (PetscInt i = 0; i < n; i++) {
+      const double r = std::hypot(p[3 * i], p[3 * i + 1]);
+      if (r < 2 * b.dx || r > 0.8) continue; // the innermost shell: four points 0.8 dx apart on the round lattice
+      const double h = 1.35 * std::sqrt(p[3 * i + 2]);
+      double       s = 0;
+      for (PetscInt j = 0; j < n; j++) {
+        const double q = std::hypot(p[3 * j] - p[3 * i], p[3 * j + 1] - p[3 * i + 1]) / h;
+        if (q < 2) s += p[3 * j + 2] * 10 / (7 * M_PI * h * h) * CsphCubicW(q);
+      }
+      dev[round] = std::fmax(dev[round], std::fabs(s - 1));
+      if (r < 0.56) core[round] = std::fmax(core[round], std::fabs(s - 1));
+    }
+    PetscFree(p);
+  }
+  PetscPrintf(
+    PETSC_COMM_WORLD,
+    "graded lattice: %" PetscInt_FMT " and %" PetscInt_FMT " points, areas %.15g and %.15g of %.15g; area ratio "
+    "at one |x| %.4f (square) %.4f (round); largest |kernel sum - 1| %.2e (square) %.2e (round), within |x| < 0.56 "
+    "%.2e %.2e\n",
+    count[0], count[1], sum[0], sum[1], 4 * B * B, ratio[0], ratio[1], dev[0], dev[1], core[0], core[1]);
+  CHECK(count[1] == count[0]);
+  CHECK(std::fabs(sum[0] / (4 * B * B) - 1) < 1e-13);
+  CHECK(std::fabs(sum[1] / (4 * B * B) - 1) < 1e-13);
+  CHECK(ratio[0] > 1.8);           // the square shells: (sqrt 2)^2 between axis and diagonal
+  CHECK(ratio[1] < a * a * 1.001); // round: at most the growth across the two shells within half a shell
+  // measured 5.44e-3 (square) and 1.22e-2 (round, the largest in the ramp back to square; 7.3e-3 on the round
+  // shells); a point a tenth of a spacing off its place moves its neighbours' sums by ~4 % (|dW/dq| ~ 0.75 sigma)
+  CHECK(dev[0] < 6e-3);
+  CHECK(dev[1] < 1.5e-2);
 }

@@ -35,7 +35,7 @@ typedef struct {
   PetscReal mode[3];                    /* standing velocity mode along x: amplitude, wavelength, component */
   PetscInt  ncut, cut[CSPH_MAX_BODIES]; /* earlier bodies cut out of this one (a gas around a disk) */
   PetscBool clip;                       /* disk: only its part inside box */
-  PetscReal grade[3];                   /* graded lattice (2-D rect): centre x, y and radius R0 (R0 = 0: none) */
+  PetscReal grade[5]; /* graded lattice (2-D): centre x, y, radius R0 (0: none); round shells to R1, square from R2 */
 } CsphBody;
 
 typedef struct {

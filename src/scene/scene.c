@@ -61,6 +61,39 @@ PetscBool CsphBodyContains(const CsphBody *b, const PetscReal x[CSPH_DIM])
   return CsphDot(d, d) < b->radius * b->radius ? PETSC_TRUE : PETSC_FALSE;
 }
 
+/* The shape of a graded lattice's shell edge E (|x - c|_inf of its square): q = 1/p of the superellipse
+   |x|^p + |y|^p = 1, 0 the square, 1/2 the circle; round (1/2) out to R1, square from R2, between them q
+   falls as a cosine of ln E (a smooth change of the cells' shape, whose rate ln(sqrt 2) / (shells over the
+   ramp) is then the same at every shell). */
+static PetscReal GradeShape(const CsphBody *b, PetscReal E)
+{
+  const PetscReal R1 = b->grade[3], R2 = b->grade[4];
+  if (R2 <= 0 || E >= R2) return 0.0;
+  if (E <= R1) return 0.5;
+  return 0.25 * (1 + PetscCosReal(PETSC_PI * PetscLogReal(E / R1) / PetscLogReal(R2 / R1)));
+}
+
+#define GRADE_NT 4096 /* angles per quadrant of the shape tables */
+
+/* Radius rho(phi) of the shape q scaled to enclose the area of its unit square (1 per quadrant) at the
+   angles phi_j = j pi / (2 NT), and G(phi_j), the part of that area within phi_j (trapezoids). */
+static void GradeShapeTable(PetscReal q, PetscReal *rho, PetscReal *G)
+{
+  const PetscReal dphi = 0.5 * PETSC_PI / GRADE_NT;
+  for (PetscInt j = 0; j <= GRADE_NT; j++) {
+    const PetscReal c = PetscCosReal(j * dphi), s = PetscSinReal(j * dphi);
+    const PetscReal M = PetscMax(c, s), m = PetscMin(c, s);
+    rho[j] = q > 0 ? 1 / (M * PetscPowReal(1 + PetscPowReal(m / M, 1 / q), q)) : 1 / M;
+  }
+  G[0] = 0;
+  for (PetscInt j = 1; j <= GRADE_NT; j++) G[j] = G[j - 1] + 0.25 * dphi * (rho[j - 1] * rho[j - 1] + rho[j] * rho[j]);
+  const PetscReal scale = 1 / PetscSqrtReal(G[GRADE_NT]);
+  for (PetscInt j = 0; j <= GRADE_NT; j++) {
+    rho[j] *= scale;
+    G[j] /= G[GRADE_NT];
+  }
+}
+
 /* The graded lattice (2-D): square shells |x - c|_inf = R about the centre. Out to R0 they are the
    square lattice of spacing dx anchored at the centre (shell k: R = (k + 1/2) dx, in each quadrant
    k + 1 points on the side x = R, corner included, and k on the side y = R); beyond R0 the shells
@@ -68,14 +101,19 @@ PetscBool CsphBodyContains(const CsphBody *b, const PetscReal x[CSPH_DIM])
    1 + dx / R0), so the spacing grows alike along and across them, without a seam at R0, and the
    points nearest the lines through the centre along x and y stay half a spacing from them (an axis
    or a mirror there sees the lattice it expects). Each point stands for its share of the shell's
-   area (docs/method-notes.md 14). Bodies that share the centre and R0 share the lattice: a charge
-   and the air around it fit together. Appends the points of body b. */
+   area (docs/method-notes.md 14). With R1, R2 the shells' edges are the curves of GradeShape, each
+   enclosing its square's area, so every shell and every point keeps its area; a shell's points sit at
+   equal shares of its area, midway between its edges along their ray (round shells: the concentric map
+   of Shirley & Chiu 1997, J. Graphics Tools 2(3), 45; the spacing then follows |x - c| instead of
+   |x - c|_inf, and square edges again from R2 fit the walls). Bodies that share the centre and the
+   radii share the lattice: a charge and the air around it fit together. Appends the points of body b. */
 static PetscErrorCode GradedPoints(const CsphBody *b, PetscInt *n, PetscInt *cap, PetscReal **pts)
 {
   const PetscReal *c = b->grade, R0 = b->grade[2];
   const PetscInt   K  = PetscMax(1, (PetscInt)round(R0 / b->dx));
-  const PetscReal  dr = R0 / K, a = dr / R0;
-  PetscReal        Rmax = 0.0;
+  const PetscReal  dr = R0 / K, a = dr / R0, dphi = 0.5 * PETSC_PI / GRADE_NT;
+  const PetscBool  shaped = b->grade[4] > 0 ? PETSC_TRUE : PETSC_FALSE;
+  PetscReal        Rmax = 0.0, *tab = NULL, *rho0 = NULL, *G0 = NULL, *rho1 = NULL, *G1 = NULL, q0 = -1;
 
   PetscFunctionBegin;
   if (b->shape == CSPH_SHAPE_DISK)
@@ -84,18 +122,55 @@ static PetscErrorCode GradedPoints(const CsphBody *b, PetscInt *n, PetscInt *cap
     for (int i = 0; i < 2; i++)
       for (int j = 0; j < 2; j++)
         Rmax = PetscMax(Rmax, PetscMax(PetscAbsReal(b->box[i] - c[0]), PetscAbsReal(b->box[2 + j] - c[1])));
+  /* a shell that is not square lies between its edge E and sqrt 2 E from the centre: none beyond sqrt 2 Rmax is needed
+   */
+  if (shaped && Rmax <= b->grade[4]) Rmax *= PETSC_SQRT2;
+  if (shaped) {
+    PetscCall(PetscMalloc1(4 * (GRADE_NT + 1), &tab));
+    rho0 = tab, G0 = tab + GRADE_NT + 1, rho1 = tab + 2 * (GRADE_NT + 1), G1 = tab + 3 * (GRADE_NT + 1);
+  }
   for (PetscInt k = 0;; k++) {
     const PetscReal E  = k < K ? k * dr : R0 * PetscPowReal(1 + a, (PetscReal)(k - K));
     const PetscReal E1 = k < K ? (k + 1) * dr : E * (1 + a), R = 0.5 * (E + E1);
     const PetscInt  m  = k < K ? k + 1 : K; /* points on the side x = R of a quadrant, corner included */
     const PetscReal sp = R / (m - 0.5), A = (E1 * E1 - E * E) / (2 * m - 1);
+    const PetscReal qa = shaped ? GradeShape(b, E) : 0, qb = shaped ? GradeShape(b, E1) : 0;
     if (E >= Rmax) break;
+    if (qa > 0 || qb > 0) { /* the tables of the two edges (the outer one's becomes the next shell's inner) */
+      if (qa != q0) GradeShapeTable(qa, rho0, G0);
+      else {
+        PetscReal *t;
+        t = rho0, rho0 = rho1, rho1 = t;
+        t = G0, G0 = G1, G1 = t;
+      }
+      GradeShapeTable(qb, rho1, G1);
+      q0 = qb;
+    }
     for (PetscInt q = 0; q < 4 * (2 * m - 1); q++) { /* quadrant, then the side x = R, then y = R */
       const PetscInt  quad = q / (2 * m - 1), j = q % (2 * m - 1);
       const PetscReal sx = quad & 1 ? -1.0 : 1.0, sy = quad & 2 ? -1.0 : 1.0;
       PetscReal       x[CSPH_DIM];
-      x[0] = c[0] + sx * (j < m ? R : (j - m + 0.5) * sp);
-      x[1] = c[1] + sy * (j < m ? (j + 0.5) * sp : R);
+      /* not square: point i from the x-axis has (i + 1/2) / (2m - 1) of the shell's area within its angle */
+      if (qa > 0 || qb > 0) {
+        const PetscInt  i = j < m ? j : 3 * m - 2 - j;
+        const PetscReal f = (i + 0.5) / (2 * m - 1), w0 = E * E / (E1 * E1 - E * E), w1 = E1 * E1 / (E1 * E1 - E * E);
+        PetscInt        jt = 0, hi = GRADE_NT; /* F(phi_jt) <= f < F(phi_hi) */
+        while (hi - jt > 1) {
+          const PetscInt mid = (jt + hi) / 2;
+          if (w1 * G1[mid] - w0 * G0[mid] <= f) jt = mid;
+          else hi = mid;
+        }
+        const PetscReal Fa = w1 * G1[jt] - w0 * G0[jt], Fb = w1 * G1[jt + 1] - w0 * G0[jt + 1],
+                        t   = (f - Fa) / (Fb - Fa);
+        const PetscReal phi = (jt + t) * dphi;
+        const PetscReal r   = 0.5 * (E * ((1 - t) * rho0[jt] + t * rho0[jt + 1]) +
+                                   E1 * ((1 - t) * rho1[jt] + t * rho1[jt + 1]));
+        x[0]                = c[0] + sx * r * PetscCosReal(phi);
+        x[1]                = c[1] + sy * r * PetscSinReal(phi);
+      } else {
+        x[0] = c[0] + sx * (j < m ? R : (j - m + 0.5) * sp);
+        x[1] = c[1] + sy * (j < m ? (j + 0.5) * sp : R);
+      }
       if (!CsphBodyContains(b, x)) continue;
       if (*n == *cap) {
         PetscReal *p;
@@ -111,6 +186,7 @@ static PetscErrorCode GradedPoints(const CsphBody *b, PetscInt *n, PetscInt *cap
       (*n)++;
     }
   }
+  PetscCall(PetscFree(tab));
   PetscFunctionReturn(0);
 }
 
@@ -268,12 +344,16 @@ static PetscErrorCode BodySetFromOptions(PetscOptionItems *PetscOptionsObject, M
               "%s: expected amplitude, wavelength (> 0), component (0 or 1)", opt);
   OPT("dx");
   PetscCall(CsphOptionsReal(opt, "Particle spacing of this body", sc->dx, &b->dx, CSPH_POSITIVE, NULL));
-  b->grade[2] = 0;
-  nv          = 3;
+  b->grade[2] = b->grade[3] = b->grade[4] = 0;
+  nv                                      = 5;
   OPT("grade");
   PetscCall(
-    CsphOptionsRealArray(opt, "Graded lattice: square shells about x,y, spacing dx out to R0, dx R/R0 beyond: x,y,R0",
-                         b->grade, 0, &nv, CSPH_ANY, &set));
+    CsphOptionsRealArray(opt,
+                         "Graded lattice: shells about x,y, spacing dx out to R0, dx R/R0 beyond, round out to R1 "
+                         "and square from R2 (|x|_inf of their squares; default square): x,y,R0[,R1,R2]",
+                         b->grade, 3, &nv, CSPH_ANY, &set));
+  CsphRequire(comm, !set || nv == 3 || (nv == 5 && b->grade[3] >= 0 && b->grade[4] > b->grade[3]),
+              "%s: expected x,y,R0 or x,y,R0,R1,R2 with 0 <= R1 < R2", opt);
   CsphRequire(comm, !set || (CSPH_DIM == 2 && b->shape != CSPH_SHAPE_CYLINDER), "%s: the graded lattice is 2-D", opt);
   CsphRequire(comm, !set || b->grade[2] >= 4 * b->dx, "%s: R0 = %g must be at least 4 particle spacings (%g)", opt,
               (double)b->grade[2], (double)(4 * b->dx));
