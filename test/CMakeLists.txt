@@ -189,10 +189,16 @@ add_test(NAME detonation_wall COMMAND ${PY} ${SRC}/test/check_detonation.py $<TA
 add_test(NAME compaction COMMAND ${PY} ${SRC}/test/check_compaction.py $<TARGET_FILE:csph_exe>
          ${SRC}/cases/compaction_planar.opts ${CMAKE_BINARY_DIR}/test-output/compaction 0.01)
 
+# a plane of symmetry makes half an r-z scene the whole one: a charge in a sand sphere on the graded lattice, the half
+# z > 0 against the whole sphere to round-off at 20 us, and a rigid wall at z = 0 measurably not (docs/method-notes.md 4)
+add_test(NAME symmetry_rz COMMAND ${PY} ${SRC}/test/check_symmetry_rz.py $<TARGET_FILE:csph_exe>
+         ${SRC}/cases/sand_sphere.opts ${CMAKE_BINARY_DIR}/test-output/symmetry_rz)
+
 # a short free-air blast (issue 15): 1 kg TNT in r-z reduced to 1.2 m, one gauge at Z = 1 on the 45-degree
 # ray; the run must finish (it failed at 1.03 ms before the near-axis fixes of docs/method-notes.md 16)
-# and the gauge report arrival, peak and impulse. Peak measured -34.3 % against Kingery-Bulmash at this
-# size with the defaults of 2026-12-24 and the nearest-particle reading (-40.0 % with the Shepard reading, whose
+# and the gauge report arrival, peak and impulse. Peak measured -28.8 % against Kingery-Bulmash at this
+# size with the plane z = 0 a plane of symmetry (-34.3 % with it a wall), the defaults of 2026-12-24 and the
+# nearest-particle reading (-40.0 % with the Shepard reading and a wall, whose
 # peak was a later hump of the fireball's large particles, not the front; -49.5 % before those defaults; 2.8
 # particles per charge radius; the issue's 15 % is scripts/blast's goal at finer sizes): the 50 % bound guards
 # the magnitude, not that goal (-42 ... -50 % with dx changed by 1.3 % under Shepard: the sampled peak of a
@@ -202,8 +208,8 @@ add_test(NAME blast_gauge COMMAND ${PY} ${SRC}/test/check_blast.py $<TARGET_FILE
 
 # the same blast across the graded lattice (issue 15, item 3): a gauge in the uniform core and one past
 # R0 (local spacing 1.18 dx) against the uniform lattice; the core's peak must agree to 1e-3 (measured
-# 1.3e-6: nothing comes back from the seam), the outer one within the issue's 5 % (measured -0.07 %; -2.5 % with
-# the Shepard reading)
+# 3e-7: nothing comes back from the seam), the outer one within the issue's 5 % (measured +0.04 % with the Shepard
+# reading the check uses; the nearest particle's -5.65 % is which particle each lattice puts there: check_graded_blast.py)
 # the gauges' nearest-particle reading reduces the smallest distance over ranks first: the reduced blast's
 # gauges.csv (two gauges, 1072 readings) byte-identical on 1 and 3 ranks, besides the particle states
 add_test(NAME ranks_blast_gauges COMMAND ${SRC}/test/check_ranks.sh $<TARGET_FILE:csph_exe> ${SRC}/cases/blast_free_air.opts

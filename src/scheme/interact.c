@@ -43,7 +43,7 @@ static inline const CsphMaterialPair *MaterialPair(const ForceCtx *ctx, const Cs
   return &ctx->mats->pair[a->mat * CSPH_MAX_MATERIALS + b->mat];
 }
 
-/* The pair of a particle with its own mirror image (axis or wall) uses the gradient law of
+/* The pair of a particle with its own mirror image (axis, wall, plane of symmetry) uses the gradient law of
    CsphKernelGradSelfImage. The bell-shaped kernel's W' vanishes at q = 0, so the image's push
    and the compression it causes would fade just as a particle closes on the wall, and a
    particle driven at the axis collapses onto r = 0 (Noh, axis inflow). Below the q of the
@@ -52,14 +52,20 @@ static inline const CsphMaterialPair *MaterialPair(const ForceCtx *ctx, const Cs
    and the wall's push diverges as the particle closes on it (the work to reach it, the integral
    of dr/r, is unbounded). Holding |W'| at its peak instead (Thomas & Couchman 1992) still let the
    Mach 77 axis inflow reach r = 1e-13. Other pairs, and every lattice the scheme is tested on,
-   keep the plain W' (the first square row sits at q = 0.83 from its image: r = dx/2,
-   h = 1.2 dx). docs/method-notes.md 4. */
-static inline PetscBool SelfImage(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b)
+   keep the plain W' (the first square row sits at q = 0.74 from its image: r = dx/2,
+   h = 1.35 dx). docs/method-notes.md 4. */
+/* Whether one of a, b is the other's mirror image. Every such pair takes the gradient law above (rigid false); the
+   first-order states of the wall's Riemann problem (rigid true) are a wall's and the axis's only: across a plane of
+   symmetry the image is the particle's real neighbour of the whole body, reconstructed as an ordinary pair, so half a
+   body is the whole one (to round-off while no particle comes within q_peak of its image; method-notes 13). */
+static inline PetscBool ImageOf(const ForceCtx *ctx, const CsphPart *g, const CsphPart *o, PetscBool rigid)
 {
-  /* across a plane of symmetry the image is the particle's real neighbour of the whole body: an
-     ordinary pair (reconstructed, plain W'), so that half a body is the whole one */
-  return (PetscBool)((b->src >= ctx->nreal && ctx->msrc[b->src] == a->src && ctx->mbc[b->src] != CSPH_BC_SYMMETRY) ||
-                     (a->src >= ctx->nreal && ctx->msrc[a->src] == b->src && ctx->mbc[a->src] != CSPH_BC_SYMMETRY));
+  return (PetscBool)(g->src >= ctx->nreal && ctx->msrc[g->src] == o->src &&
+                     (!rigid || ctx->mbc[g->src] != CSPH_BC_SYMMETRY));
+}
+static inline PetscBool SelfImage(const ForceCtx *ctx, const CsphPart *a, const CsphPart *b, PetscBool rigid)
+{
+  return (PetscBool)(ImageOf(ctx, b, a, rigid) || ImageOf(ctx, a, b, rigid));
 }
 static inline PetscReal GradWPair(const ForceCtx *ctx, PetscBool self, PetscReal d, PetscReal hab)
 {
@@ -235,7 +241,7 @@ static inline void PairFirstOrder(PetscInt i, PetscInt j, const PetscReal dx[CSP
   const ForceCtx  *ctx = (const ForceCtx *)vctx;
   const CsphPart  *a = &ctx->ps[i], *b = &ctx->ps[j];
   CsphAcc         *fa = &ctx->acc[i], *fb = &ctx->acc[j];
-  const PetscReal  d = PetscSqrtReal(r2), gw = GradWPair(ctx, SelfImage(ctx, a, b), d, hab);
+  const PetscReal  d = PetscSqrtReal(r2), gw = GradWPair(ctx, SelfImage(ctx, a, b, PETSC_FALSE), d, hab);
   PetscReal        e[CSPH_DIM], Ps, Us, ca, cb, ea, eb;
   CsphContactState l, r;
 
@@ -411,7 +417,7 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
 {
   const CsphPart *a = &ctx->ps[i], *b = &ctx->ps[j];
   CsphAcc        *fa = &ctx->acc[i], *fb = &ctx->acc[j];
-  const PetscBool self = SelfImage(ctx, a, b);
+  const PetscBool self = SelfImage(ctx, a, b, PETSC_TRUE);
   const PetscReal d    = PetscSqrtReal(r2);
   PetscReal       ql[CSPH_NQ], qr[CSPH_NQ], e[CSPH_DIM], n[CSPH_DIM], ca, cb, ea, eb, Ps, Us, gw;
 
@@ -423,7 +429,8 @@ static inline void PairGeneral(PetscInt i, PetscInt j, const PetscReal dx[CSPH_D
     gw = ctx->ls ? CsphAnisoGradTrue(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, e)
                  : CsphAnisoGrad(ctx->kt, ctx->sigma, ctx->as[i].G, ctx->as[j].G, dx, d);
     if (gw == 0.0) return;
-  } else gw = GradWPair(ctx, self, d, ctx->as ? AnisoMeanH(ctx->as[i].G, ctx->as[j].G) : hab);
+  } else
+    gw = GradWPair(ctx, SelfImage(ctx, a, b, PETSC_FALSE), d, ctx->as ? AnisoMeanH(ctx->as[i].G, ctx->as[j].G) : hab);
   for (int k = 0; k < CSPH_DIM; k++) {
     n[k]             = -e[k];
     ql[CSPH_Q_U + k] = a->u[k];
