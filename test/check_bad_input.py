@@ -201,6 +201,9 @@ rows += [
     (["-csph_body0_material", "steel"], "-csph_body0_material", 1, True),
     (["-csph_body1_box", "0.4,1,0,0.02"], "-csph_body1", 1, True),        # overlapping bodies
     (["-csph_body0_shape", "cylinder"], "-csph_body0_shape", 1, True),    # a 3-D shape in the 2-D build
+    (["-csph_body0_grade", "0,0,0.02,0,1"], "-csph_body0_grade", 1, True),   # round shells: R1 = 0 (was read as square)
+    (["-csph_body0_grade", "0,0,0.02,1,0.5"], "-csph_body0_grade", 1, True), # R2 below R1
+    (["-csph_body0_grade", "0,0,0.02,0.5"], "-csph_body0_grade", 1, True),   # four numbers
     (["-csph_bc_ylo", "symmetry"], "-csph_bc_ylo", 1, True),              # one side periodic, the other not
     (["-csph_output", os.path.join(src, "README.md", "x")], "-csph_output", 1, True),
     # collective errors print once on several ranks

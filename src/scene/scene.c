@@ -352,8 +352,9 @@ static PetscErrorCode BodySetFromOptions(PetscOptionItems *PetscOptionsObject, M
                          "Graded lattice: shells about x,y, spacing dx out to R0, dx R/R0 beyond, round out to R1 "
                          "and square from R2 (|x|_inf of their squares; default square): x,y,R0[,R1,R2]",
                          b->grade, 3, &nv, CSPH_ANY, &set));
-  CsphRequire(comm, !set || nv == 3 || (nv == 5 && b->grade[3] >= 0 && b->grade[4] > b->grade[3]),
-              "%s: expected x,y,R0 or x,y,R0,R1,R2 with 0 <= R1 < R2", opt);
+  /* R1 > 0: the ramp's shape falls as a cosine of ln(E/R1) (GradeShape); R1 = 0 made it NaN, read as square */
+  CsphRequire(comm, !set || nv == 3 || (nv == 5 && b->grade[3] > 0 && b->grade[4] > b->grade[3]),
+              "%s: expected x,y,R0 or x,y,R0,R1,R2 with 0 < R1 < R2", opt);
   CsphRequire(comm, !set || (CSPH_DIM == 2 && b->shape != CSPH_SHAPE_CYLINDER), "%s: the graded lattice is 2-D", opt);
   CsphRequire(comm, !set || b->grade[2] >= 4 * b->dx, "%s: R0 = %g must be at least 4 particle spacings (%g)", opt,
               (double)b->grade[2], (double)(4 * b->dx));
